@@ -1,0 +1,64 @@
+// Occupancy grid W = (C, O) of the paper: free cells and static obstacles.
+// Coordinates follow MovingAI: x = column, y = row, origin top-left.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tracs {
+
+using Cell = std::int32_t;  // y * width + x
+inline constexpr Cell kNoCell = -1;
+
+struct Point {
+  int x = 0;
+  int y = 0;
+  friend constexpr bool operator==(Point, Point) = default;
+};
+
+// Move bits as used in every allowed-moves mask (SPEC, `tracs graph --json`).
+enum Move : std::uint8_t { kEast = 1, kWest = 2, kSouth = 4, kNorth = 8 };
+inline constexpr std::array<Move, 4> kMoves = {kEast, kWest, kSouth, kNorth};
+inline constexpr std::uint8_t kAllMoves = 15;
+
+constexpr Move opposite(Move m) {
+  switch (m) {
+    case kEast: return kWest;
+    case kWest: return kEast;
+    case kSouth: return kNorth;
+    default: return kSouth;
+  }
+}
+
+class Grid {
+ public:
+  Grid() = default;
+  // free_mask[y * width + x] != 0 marks a traversable cell.
+  Grid(int width, int height, std::vector<std::uint8_t> free_mask);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t size() const { return free_.size(); }
+  std::size_t free_count() const { return free_count_; }
+
+  bool contains(Point p) const { return p.x >= 0 && p.y >= 0 && p.x < width_ && p.y < height_; }
+  bool is_free(Cell c) const { return c >= 0 && static_cast<std::size_t>(c) < free_.size() && free_[c]; }
+  bool is_free(Point p) const { return contains(p) && free_[cell(p)]; }
+  Cell cell(Point p) const { return p.y * width_ + p.x; }
+  Point point(Cell c) const { return {c % width_, c / width_}; }
+
+  // The free neighbour of c in direction m, or kNoCell.
+  Cell step(Cell c, Move m) const;
+  // The move that takes a to its 4-neighbour b; 0 when they are not adjacent.
+  std::uint8_t move_between(Cell a, Cell b) const;
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::size_t free_count_ = 0;
+  std::vector<std::uint8_t> free_;
+};
+
+}  // namespace tracs

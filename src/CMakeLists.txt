@@ -1,0 +1,22 @@
+# The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
+add_library(tracs
+  atomic_file.cpp
+  grid.cpp
+  grid_search.cpp
+  input_error.cpp
+  instance.cpp
+  map_io.cpp
+  routing_graph.cpp
+  scen_io.cpp
+  solution.cpp
+  text_lines.cpp
+)
+add_library(tracs::tracs ALIAS tracs)
+target_include_directories(tracs PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tracs PUBLIC cxx_std_20)
+target_link_libraries(tracs
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE fmt::fmt $<BUILD_INTERFACE:tracs_warnings>)
+set_target_properties(tracs PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB TRACS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(tracs_tests ${TRACS_TEST_SOURCES})
+target_link_libraries(tracs_tests PRIVATE tracs::tracs GTest::gtest_main fmt::fmt tracs_warnings)
+target_compile_definitions(tracs_tests PRIVATE
+  TRACS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  $<$<TARGET_EXISTS:tracs_cli>:TRACS_CLI="$<TARGET_FILE:tracs_cli>">)
+if(TARGET tracs_cli)
+  add_dependencies(tracs_tests tracs_cli)
+endif()
+gtest_discover_tests(tracs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
