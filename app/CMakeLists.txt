@@ -3,3 +3,4 @@ add_executable(tracs_cli ${TRACS_CLI_SOURCES})
 set_target_properties(tracs_cli PROPERTIES OUTPUT_NAME tracs)
 target_link_libraries(tracs_cli PRIVATE tracs::tracs CLI11::CLI11 fmt::fmt PkgConfig::CAIRO
                       tracs_warnings)
+target_compile_definitions(tracs_cli PRIVATE TRACS_PLOT_DIR="${PROJECT_SOURCE_DIR}/scripts/plots")
