@@ -14,6 +14,13 @@ namespace {
 bool is_free_char(char c) { return c == '.' || c == 'G' || c == 'S' || c == 'E'; }
 bool is_blocked_char(char c) { return c == '@' || c == 'O' || c == 'T' || c == 'W'; }
 
+bool all_blank(const std::vector<TextLine>& lines) {
+  for (const auto& l : lines) {
+    if (!l.text.empty()) return false;
+  }
+  return true;
+}
+
 // Reads "key value" header lines until the `map` line; returns the index of the first row.
 std::size_t parse_header(const std::vector<TextLine>& lines, const std::string& name,
                          long long& height, long long& width) {
@@ -55,9 +62,7 @@ std::size_t parse_header(const std::vector<TextLine>& lines, const std::string& 
 }
 
 Grid parse_map_lines(const std::vector<TextLine>& lines, const std::string& name) {
-  if (lines.empty() || (lines.size() == 1 && lines[0].text.empty())) {
-    throw InputError(name, 0, "empty file");
-  }
+  if (all_blank(lines)) throw InputError(name, 0, "empty file");
   long long height = 0;
   long long width = 0;
   const std::size_t first = parse_header(lines, name, height, width);

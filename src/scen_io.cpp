@@ -44,17 +44,17 @@ ScenRow parse_row(const TextLine& line, const std::string& name) {
 }
 
 Scenario parse_scen_lines(const std::vector<TextLine>& lines, const std::string& name) {
-  if (lines.empty() || (lines.size() == 1 && lines[0].text.empty())) {
-    throw InputError(name, 0, "empty file");
-  }
-  const auto head = split_fields(lines[0].text);
+  std::size_t first = 0;
+  while (first < lines.size() && lines[first].text.empty()) ++first;
+  if (first == lines.size()) throw InputError(name, 0, "empty file");
+  const auto head = split_fields(lines[first].text);
   double version = 0;
   if (head.size() != 2 || head[0] != "version" || !parse_double(head[1], version)) {
-    throw InputError(name, lines[0].number,
-                     fmt::format("expected 'version 1', got '{}'", lines[0].text));
+    throw InputError(name, lines[first].number,
+                     fmt::format("expected 'version 1', got '{}'", lines[first].text));
   }
   Scenario scen{name, {}};
-  for (std::size_t i = 1; i < lines.size(); ++i) {
+  for (std::size_t i = first + 1; i < lines.size(); ++i) {
     if (lines[i].text.empty()) continue;
     scen.rows.push_back(parse_row(lines[i], name));
   }

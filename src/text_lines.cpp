@@ -26,8 +26,9 @@ std::vector<TextLine> read_file_lines(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(file.string(), 0, "is a directory, not a file");
   }
+  if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), 0, "no such file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "cannot open file (does it exist?)");
+  if (!in) throw InputError(file.string(), 0, "cannot open file for reading");
   return read_lines(in);
 }
 
