@@ -5,10 +5,14 @@ add_library(tracs
   grid_search.cpp
   input_error.cpp
   instance.cpp
+  json_lines.cpp
   map_io.cpp
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
+  solution_io.cpp
+  solution_json_io.cpp
+  solution_text_io.cpp
   text_lines.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
