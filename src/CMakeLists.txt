@@ -14,6 +14,7 @@ add_library(tracs
   solution_json_io.cpp
   solution_text_io.cpp
   text_lines.cpp
+  validator.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
 target_include_directories(tracs PUBLIC
