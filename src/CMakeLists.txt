@@ -15,6 +15,7 @@ add_library(tracs
   solution_text_io.cpp
   text_lines.cpp
   validator.cpp
+  warehouse_generator.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
 target_include_directories(tracs PUBLIC
