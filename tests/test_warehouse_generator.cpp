@@ -172,5 +172,20 @@ TEST(CliGenerate, BadInputWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(scen));
 }
 
+TEST(CliGenerate, BundledExampleIsWhatItsCommandsMake) {
+  // examples/README.md names the commands; running them again must give the same bytes.
+  const std::string examples = std::string(TRACS_TEST_DATA) + "/../../examples";
+  TempDir dir("generate-example");
+  const std::string map = dir.path("warehouse-small.map");
+  const std::string scen = dir.path("warehouse-small.scen");
+  ASSERT_EQ(run_cli("generate warehouse --shelf-length 8 --block-rows 9 --block-cols 5 "
+                    "--workstation-width 6 -o " + map).code, 0);
+  ASSERT_EQ(run_cli(fmt::format("generate scen --map {} -n 150 --seed 1 -o {}", map, scen)).code, 0);
+  EXPECT_EQ(slurp(map), slurp(examples + "/warehouse-small.map"));
+  EXPECT_EQ(slurp(scen), slurp(examples + "/warehouse-small.scen"));
+  const Grid g = read_map(examples + "/warehouse-small.map");
+  EXPECT_EQ(make_instance(g, read_scen(examples + "/warehouse-small.scen"), 150).size(), 150u);
+}
+
 }  // namespace
 }  // namespace tracs
