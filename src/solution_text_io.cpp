@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <iterator>
+#include <limits>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -77,11 +78,12 @@ Cell checked_cell(const Grid& grid, Point p, const std::string& name, int line, 
 }
 
 long long header_int(std::string_view value, const std::string& key, const std::string& name,
-                     int line) {
+                     int line, long long lo) {
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc() || ptr != value.data() + value.size() || v < 0) {
-    throw InputError(name, line, fmt::format("'{}=' expects a non-negative integer, got '{}'", key, value));
+  if (ec != std::errc() || ptr != value.data() + value.size() || v < lo) {
+    throw InputError(name, line, fmt::format("'{}=' expects {}integer, got '{}'", key,
+                                             lo == 0 ? "a non-negative " : "an ", value));
   }
   return v;
 }
@@ -93,8 +95,10 @@ void read_header_line(SolutionFile& f, std::string_view text, const std::string&
   }
   const std::string key(text.substr(0, eq));
   const std::string_view value = text.substr(eq + 1);
+  // Some tools leave values they do not know empty (`comp_time=`): treat as absent.
+  if (value.empty()) return;
   if (key == "agents") {
-    f.agents = static_cast<std::size_t>(header_int(value, key, name, line));
+    f.agents = static_cast<std::size_t>(header_int(value, key, name, line, 0));
   } else if (key == "map_file") {
     f.meta.map_file = std::string(value);
   } else if (key == "solver") {
@@ -105,9 +109,9 @@ void read_header_line(SolutionFile& f, std::string_view text, const std::string&
     }
     f.meta.solved = value == "1";
   } else if (key == "soc") {
-    f.soc = header_int(value, key, name, line);
+    f.soc = header_int(value, key, name, line, std::numeric_limits<long long>::min());
   } else if (key == "makespan") {
-    f.makespan = header_int(value, key, name, line);
+    f.makespan = header_int(value, key, name, line, std::numeric_limits<long long>::min());
   } else if (key == "comp_time") {
     double v = 0;
     const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);

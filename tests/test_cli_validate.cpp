@@ -49,6 +49,9 @@ TEST(CliValidate, EveryViolationClass) {
   const std::vector<Case> cases = {
       {"valid", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(3,2),\n2:(2,0),(3,2),\n3:(3,0),(3,2),\n"),
        0, "valid soc=4 makespan=3\n"},
+      {"unsolved", kScenA,
+       "agents=2\nsolved=0\nsoc=0\nmakespan=0\nstarts=(0,0),(4,2),\ngoals=(3,0),(3,2),\nsolution=\n", 1,
+       "  the file says solved=0\n  robot count: the plan has 0 paths, the instance 2 robots"},
       {"robot_count", kScenA, text_plan("0:(0,0),\n1:(1,0),\n2:(2,0),\n3:(3,0),\n"), 1,
        "robot count: the plan has 1 paths, the instance 2 robots"},
       {"missing_step", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(3,2),\n3:(3,0),(3,2),\n"), 1,

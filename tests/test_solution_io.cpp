@@ -77,10 +77,22 @@ TEST(SolutionIo, SkippedStepsAndShortLinesBecomeHoles) {
   EXPECT_EQ(g.solution.paths[1], (std::vector<Cell>{kNoCell, 3}));
 }
 
+TEST(SolutionIo, EmptyHeaderValuesAreAbsent) {
+  const SolutionFile f = parse("agents=1\nsoc=\nsoc_lb=\nmakespan=-1\ncomp_time=\nsolution=\n0:(0,0),\n");
+  EXPECT_FALSE(f.soc);
+  EXPECT_EQ(f.makespan, -1);
+  EXPECT_DOUBLE_EQ(f.meta.comp_time_ms, 0.0);
+}
+
 TEST(SolutionIo, UnsolvedFileWithoutPlan) {
   const SolutionFile f = parse("agents=2\nmap_file=g.map\nsolved=0\nsoc=0\nmakespan=0\n");
   EXPECT_FALSE(f.meta.solved);
   EXPECT_TRUE(f.solution.paths.empty());
+  // lacam3 without a solution still writes starts=, goals= and solution=.
+  const SolutionFile g = parse("agents=1\nsolved=0\nstarts=(0,0),\ngoals=(3,0),\nsolution=\n");
+  EXPECT_FALSE(g.meta.solved);
+  EXPECT_TRUE(g.solution.paths.empty());
+  EXPECT_EQ(g.goals, (std::vector<Point>{{3, 0}}));
 }
 
 TEST(SolutionIo, TextErrors) {
@@ -90,8 +102,9 @@ TEST(SolutionIo, TextErrors) {
             "p.txt:2: expected 'key=value' in the header, got 'hello'");
   EXPECT_EQ(error_of("agents=two\nsolution=\n"),
             "p.txt:1: 'agents=' expects a non-negative integer, got 'two'");
-  EXPECT_EQ(error_of("soc=-3\nsolution=\n"),
-            "p.txt:1: 'soc=' expects a non-negative integer, got '-3'");
+  EXPECT_EQ(error_of("soc=1.5\nsolution=\n"), "p.txt:1: 'soc=' expects an integer, got '1.5'");
+  EXPECT_EQ(error_of("agents=-1\nsolution=\n"),
+            "p.txt:1: 'agents=' expects a non-negative integer, got '-1'");
   EXPECT_EQ(error_of("solved=yes\nsolution=\n"), "p.txt:1: 'solved=' expects 0 or 1, got 'yes'");
   EXPECT_EQ(error_of("comp_time=fast\nsolution=\n"),
             "p.txt:1: 'comp_time=' expects a number, got 'fast'");
