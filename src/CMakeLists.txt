@@ -13,6 +13,7 @@ add_library(tracs
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp
+  solution_writers.cpp
   text_lines.cpp
   validator.cpp
   warehouse_generator.cpp

@@ -1,4 +1,4 @@
-// TRACS's JSON solution format (solution_io.hpp).
+// Reading TRACS's JSON solution format (solution_io.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -165,54 +165,3 @@ SolutionFile parse_solution_json(const std::string& text, const std::string& nam
 }
 
 }  // namespace tracs::detail
-
-namespace tracs {
-
-void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta) {
-  if (solution.paths.size() != inst.size()) {
-    throw std::invalid_argument(fmt::format("solution has {} paths for {} robots",
-                                            solution.paths.size(), inst.size()));
-  }
-  const bool stay = solution.variant == Variant::kStay;
-  long long soc = 0;
-  long long makespan = 0;
-  std::vector<std::size_t> finish(inst.size());
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto& p = solution.paths[i];
-    if (p.empty()) throw std::invalid_argument("solution has an empty path");
-    finish[i] = stay ? static_cast<std::size_t>(detail::settle_step(p)) : p.size() - 1;
-    soc += static_cast<long long>(finish[i]);
-    makespan = std::max(makespan, static_cast<long long>(finish[i]));
-  }
-  nlohmann::json metrics = meta.metrics.is_object() ? meta.metrics : nlohmann::json::object();
-  if (!metrics.contains("soc")) metrics["soc"] = soc;
-  if (!metrics.contains("makespan")) metrics["makespan"] = makespan;
-  const nlohmann::json params = meta.params.is_object() ? meta.params : nlohmann::json::object();
-
-  auto xy = [&](std::string& s, Cell c) {
-    const Point p = grid.point(c);
-    fmt::format_to(std::back_inserter(s), "[{},{}]", p.x, p.y);
-  };
-  // One agent per line: compact, yet diffable and greppable.
-  out << "{\"variant\":\"" << to_string(solution.variant) << "\",\"map\":"
-      << nlohmann::json(meta.map_file).dump() << ",\"solver\":" << nlohmann::json(meta.solver).dump()
-      << ",\"solved\":" << (meta.solved ? "true" : "false") << ",\n\"agents\":[\n";
-  std::string s;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    s = fmt::format("{{\"id\":{},\"start\":", i);
-    xy(s, inst.starts[i]);
-    s += ",\"goal\":";
-    xy(s, inst.goals[i]);
-    fmt::format_to(std::back_inserter(s), ",\"finish\":{},\"path\":[", finish[i]);
-    for (std::size_t t = 0; t <= finish[i]; ++t) {
-      if (t > 0) s += ',';
-      xy(s, solution.paths[i][t]);
-    }
-    s += i + 1 < inst.size() ? "]},\n" : "]}\n";
-    out << s;
-  }
-  out << "],\n\"metrics\":" << metrics.dump() << ",\n\"params\":" << params.dump() << "}\n";
-}
-
-}  // namespace tracs

@@ -1,4 +1,4 @@
-// The lacam3 / mapf-visualizer text format (solution_io.hpp).
+// Reading the lacam3 / mapf-visualizer text format (solution_io.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -192,55 +192,4 @@ SolutionFile parse_solution_text(std::istream& in, const std::string& name, cons
   return f;
 }
 
-long long settle_step(const std::vector<Cell>& path) {
-  if (path.empty()) return 0;
-  std::size_t c = path.size() - 1;
-  while (c > 0 && path[c - 1] == path.back()) --c;
-  return static_cast<long long>(c);
-}
-
 }  // namespace tracs::detail
-
-namespace tracs {
-
-void write_solution_text(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta) {
-  if (solution.variant != Variant::kStay) {
-    throw std::invalid_argument("the text solution format holds stay plans; write vanish plans as JSON");
-  }
-  if (solution.paths.size() != inst.size()) {
-    throw std::invalid_argument(fmt::format("solution has {} paths for {} robots",
-                                            solution.paths.size(), inst.size()));
-  }
-  long long soc = 0;
-  long long makespan = 0;
-  for (const auto& p : solution.paths) {
-    if (p.empty()) throw std::invalid_argument("solution has an empty path");
-    const long long c = detail::settle_step(p);
-    soc += c;
-    makespan = std::max(makespan, c);
-  }
-  std::string row;
-  auto tuple = [&](Cell c) {
-    const Point p = grid.point(c);
-    fmt::format_to(std::back_inserter(row), "({},{}),", p.x, p.y);
-  };
-  out << "agents=" << inst.size() << "\nmap_file=" << meta.map_file << "\nsolver=" << meta.solver
-      << "\nsolved=" << (meta.solved ? 1 : 0) << "\nsoc=" << soc << "\nmakespan=" << makespan
-      << "\ncomp_time=" << fmt::format("{}", meta.comp_time_ms) << "\nstarts=";
-  for (Cell c : inst.starts) tuple(c);
-  row += "\ngoals=";
-  for (Cell c : inst.goals) tuple(c);
-  row += "\nsolution=\n";
-  out << row;
-  for (long long t = 0; t <= makespan; ++t) {
-    row = fmt::format("{}:", t);
-    for (const auto& p : solution.paths) {
-      tuple(p[std::min<std::size_t>(static_cast<std::size_t>(t), p.size() - 1)]);
-    }
-    row += '\n';
-    out << row;
-  }
-}
-
-}  // namespace tracs

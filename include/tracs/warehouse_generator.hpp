@@ -7,7 +7,10 @@
 //            + block_cols*shelf_length + (block_cols-1)*cross_aisle_width
 //   height = 2*wall + 2*border + block_rows*shelf_depth + (block_rows-1)*aisle_width
 //
-// Presets (named height x width, as the paper's 81x125, 207x457 and 307x927 grids):
+// Presets are named height x width after the grids of the TRACS paper (Erande & Tiwari, "TRACS:
+// A Geometry-Aware Framework for Scalable Multi-Agent Path Finding in Warehouses", sec. III:
+// the 81x125 fixed-scene warehouse, the 207x457 and 307x927 budget warehouses). The paper
+// gives only their sizes and "different aisle spacings"; the layouts below are ours:
 //   name     shelf L x D  aisle  cross  blocks R x C  border  workst. L/R  wall  free cells
 //   81x125   10 x 2       1      1      26 x 8        1       17 / 17      1     5,557
 //   207x457  10 x 2       1      3      68 x 32       1       20 / 20      1     49,755
