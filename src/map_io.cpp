@@ -68,6 +68,11 @@ Grid parse_map_lines(const std::vector<TextLine>& lines, const std::string& name
   }
   const auto w = static_cast<std::size_t>(width);
   const auto h = static_cast<std::size_t>(height);
+  if (lines.size() - first < h) {  // before allocating: a short file cannot claim a huge map
+    throw InputError(name, lines.back().number,
+                     fmt::format("map has {} rows, header says height {}", lines.size() - first,
+                                 height));
+  }
   std::vector<std::uint8_t> mask(w * h, 0);
   for (std::size_t y = 0; y < h; ++y) {
     if (first + y >= lines.size()) {
