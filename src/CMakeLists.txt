@@ -1,10 +1,14 @@
 # The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
 add_library(tracs
+  aisles.cpp
   atomic_file.cpp
+  graph_builder.cpp
   grid.cpp
+  grid_connectivity.cpp
   grid_search.cpp
   input_error.cpp
   instance.cpp
+  lanes.cpp
   map_io.cpp
   routing_graph.cpp
   scen_io.cpp
