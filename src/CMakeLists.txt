@@ -8,12 +8,18 @@ add_library(tracs
   grid_search.cpp
   input_error.cpp
   instance.cpp
+  json_lines.cpp
   lanes.cpp
   map_io.cpp
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
+  solution_io.cpp
+  solution_json_io.cpp
+  solution_text_io.cpp
   text_lines.cpp
+  validator.cpp
+  warehouse_generator.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
 target_include_directories(tracs PUBLIC
