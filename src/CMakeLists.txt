@@ -1,10 +1,14 @@
 # The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
 add_library(tracs
   atomic_file.cpp
+  graph_route_cache.cpp
   grid.cpp
   grid_search.cpp
+  hybrid_router.cpp
   input_error.cpp
   instance.cpp
+  junction_table.cpp
+  local_access.cpp
   map_io.cpp
   routing_graph.cpp
   scen_io.cpp
