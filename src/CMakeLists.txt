@@ -10,6 +10,7 @@ add_library(tracs
   junction_table.cpp
   local_access.cpp
   map_io.cpp
+  path_quality.cpp
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
