@@ -1,13 +1,17 @@
 # The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
 add_library(tracs
+  aisles.cpp
   atomic_file.cpp
+  graph_builder.cpp
   graph_route_cache.cpp
   grid.cpp
+  grid_connectivity.cpp
   grid_search.cpp
   hybrid_router.cpp
   input_error.cpp
   instance.cpp
   junction_table.cpp
+  lanes.cpp
   local_access.cpp
   map_io.cpp
   path_quality.cpp
