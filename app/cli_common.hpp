@@ -19,6 +19,8 @@ void add_generate_commands(CLI::App& app, Runner& run);
 void add_validate_command(CLI::App& app, Runner& run);
 void add_graph_command(CLI::App& app, Runner& run);
 void add_plan_command(CLI::App& app, Runner& run);
+// `tracs bench`: the parent of the benchmark protocols (SPEC §5), each added by one function.
 void add_bench_commands(CLI::App& app, Runner& run);
+void add_path_quality_bench(CLI::App& bench, Runner& run);
 
 }  // namespace tracs::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   Runner run;
   // Each subcommand file registers itself here (cli_common.hpp).
   add_graph_command(app, run);
+  add_bench_commands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
