@@ -14,8 +14,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Runner run;
   // Each subcommand file registers itself here (cli_common.hpp).
+  add_graph_command(app, run);
   add_generate_commands(app, run);
   add_validate_command(app, run);
+  add_bench_commands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,12 +1,21 @@
 # The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
 add_library(tracs
+  aisles.cpp
   atomic_file.cpp
+  graph_builder.cpp
+  graph_route_cache.cpp
   grid.cpp
+  grid_connectivity.cpp
   grid_search.cpp
+  hybrid_router.cpp
   input_error.cpp
   instance.cpp
   json_lines.cpp
+  junction_table.cpp
+  lanes.cpp
+  local_access.cpp
   map_io.cpp
+  path_quality.cpp
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
