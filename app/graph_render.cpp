@@ -134,7 +134,7 @@ void render_graph_png(const BuiltGraph& built, const std::filesystem::path& file
                     ? options.cell_px
                     : std::clamp(2400 / std::max(grid.width(), grid.height()), 1, 24);
   const int legend = 32;
-  const int width = std::max(grid.width() * s, 640);
+  const int width = std::max(grid.width() * s, 900);
   const int height = grid.height() * s + legend;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), &cairo_surface_destroy);

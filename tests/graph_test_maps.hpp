@@ -1,0 +1,69 @@
+// Helpers shared by the routing-graph builder tests: maps from strings, mask dumps, and an
+// independent reachability check (plain BFS over the allowed moves).
+#pragma once
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tracs/grid.hpp"
+#include "tracs/grid_search.hpp"
+#include "tracs/map_io.hpp"
+#include "tracs/routing_graph.hpp"
+
+namespace tracs::testing {
+
+// Rows of a MovingAI map body, one string per row.
+inline Grid grid_of(const std::vector<std::string>& rows) {
+  std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " +
+                     std::to_string(rows.front().size()) + "\nmap\n";
+  for (const auto& r : rows) text += r + "\n";
+  std::istringstream in(text);
+  return parse_map(in, "test.map");
+}
+
+// The mask as `tracs graph --json` writes it: one hex digit per cell.
+inline std::vector<std::string> mask_rows(const RoutingGraph& g) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::vector<std::string> rows;
+  for (int y = 0; y < g.grid().height(); ++y) {
+    std::string row;
+    for (int x = 0; x < g.grid().width(); ++x) row += kHex[g.moves(g.grid().cell({x, y}))];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Cells reachable from s by allowed moves.
+inline std::vector<std::uint8_t> reachable(const RoutingGraph& g, Cell s) {
+  std::vector<std::uint8_t> seen(g.grid().size(), 0);
+  std::vector<Cell> queue{s};
+  seen[s] = 1;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    for (Move m : kMoves) {
+      const Cell n = g.grid().step(queue[head], m);
+      if (n != kNoCell && !seen[n] && g.allows(queue[head], n)) {
+        seen[n] = 1;
+        queue.push_back(n);
+      }
+    }
+  }
+  return seen;
+}
+
+// Number of ordered pairs (a, b) of free cells in one region where b is not reachable from a.
+inline long long unreachable_pairs(const RoutingGraph& g) {
+  const Components regions = connected_components(g.grid());
+  long long missing = 0;
+  for (Cell a = 0; a < static_cast<Cell>(g.grid().size()); ++a) {
+    if (!g.grid().is_free(a)) continue;
+    const std::vector<std::uint8_t> seen = reachable(g, a);
+    for (Cell b = 0; b < static_cast<Cell>(g.grid().size()); ++b) {
+      if (regions.label[b] == regions.label[a] && !seen[b]) ++missing;
+    }
+  }
+  return missing;
+}
+
+}  // namespace tracs::testing
