@@ -7,34 +7,25 @@ namespace tracs::detail {
 
 namespace {
 
-// For every free cell, the free run through it across the given axis: its length and the
-// index (x or y) where it starts. `horizontal_runs` = runs along rows.
-struct Extent {
-  std::vector<std::int32_t> length;
-  std::vector<std::int32_t> start;
-};
-
-Extent run_extents(const Grid& grid, bool horizontal_runs) {
-  Extent e;
-  e.length.assign(grid.size(), 0);
-  e.start.assign(grid.size(), 0);
-  const int lines = horizontal_runs ? grid.height() : grid.width();
-  const int along = horizontal_runs ? grid.width() : grid.height();
-  const int stride = horizontal_runs ? 1 : grid.width();
+// For every free cell, the length of the free run through it along rows (`along_rows`) or
+// columns, saturated at 255: only "at most max_aisle_lanes" matters.
+std::vector<std::uint8_t> run_lengths(const Grid& grid, bool along_rows) {
+  std::vector<std::uint8_t> len(grid.size(), 0);
+  const int lines = along_rows ? grid.height() : grid.width();
+  const int along = along_rows ? grid.width() : grid.height();
+  const int stride = along_rows ? 1 : grid.width();
   for (int l = 0; l < lines; ++l) {
-    const Cell base = horizontal_runs ? l * grid.width() : l;
+    const Cell base = along_rows ? l * grid.width() : l;
     int i = 0;
     while (i < along) {
       int j = i;
       while (j < along && grid.is_free(base + j * stride)) ++j;
-      for (int k = i; k < j; ++k) {
-        e.length[base + k * stride] = j - i;
-        e.start[base + k * stride] = i;
-      }
+      const auto v = static_cast<std::uint8_t>(std::min(j - i, 255));
+      for (int k = i; k < j; ++k) len[base + k * stride] = v;
       i = std::max(j, i + 1);
     }
   }
-  return e;
+  return len;
 }
 
 Aisle make_aisle(const Grid& grid, const Lane& lane, std::int32_t id, int from, int to,
@@ -62,15 +53,14 @@ Aisle make_aisle(const Grid& grid, const Lane& lane, std::int32_t id, int from, 
 
 std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes,
                                const std::vector<std::uint8_t>& mask, const GraphOptions& options) {
-  const Extent across_h = run_extents(grid, false);  // vertical runs: width of a horizontal aisle
-  const Extent across_v = run_extents(grid, true);
+  // Free cells across a lane: columns for horizontal lanes, rows for vertical ones.
+  const std::vector<std::uint8_t> across_h = run_lengths(grid, false);
+  const std::vector<std::uint8_t> across_v = run_lengths(grid, true);
   std::vector<Aisle> out;
   for (std::size_t id = 0; id < lanes.lanes.size(); ++id) {
     const Lane& lane = lanes.lanes[id];
-    const Extent& across = lane.horizontal ? across_h : across_v;
-    auto narrow = [&](int i) {
-      return across.length[lane.cell(grid, i)] <= options.max_aisle_lanes;
-    };
+    const std::vector<std::uint8_t>& across = lane.horizontal ? across_h : across_v;
+    auto narrow = [&](int i) { return across[lane.cell(grid, i)] <= options.max_aisle_lanes; };
     int i = 0;
     while (i < lane.length) {
       if (!narrow(i)) {
@@ -89,11 +79,13 @@ std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes,
         j += gap;
       }
       if (to - from + 1 >= options.min_aisle_length) {
+        // Lane index: free cells before this one across the corridor (top or left side).
         const Cell c = lane.cell(grid, from);
-        const Point p = grid.point(c);
-        const int lane_index = (lane.horizontal ? p.y : p.x) - across.start[c];
+        const Move back = lane.horizontal ? kNorth : kWest;
+        int lane_index = 0;
+        for (Cell b = grid.step(c, back); b != kNoCell; b = grid.step(b, back)) ++lane_index;
         out.push_back(make_aisle(grid, lane, static_cast<std::int32_t>(id), from, to, lane_index,
-                                 across.length[c], mask));
+                                 across[c], mask));
       }
       i = to + 1;
     }

@@ -6,7 +6,6 @@
 
 #include "lanes.hpp"
 #include "tracs/grid_connectivity.hpp"
-#include "tracs/grid_search.hpp"
 
 namespace tracs {
 
@@ -229,13 +228,13 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   GraphReport& report = built.report;
   LaneMap lanes = detail::find_lanes(grid);
   detail::assign_directions(grid, lanes);
-  std::vector<std::uint8_t> two_way = bridge_moves(grid);
+  std::int32_t regions = 0;
+  std::vector<std::uint8_t> two_way = bridge_moves(grid, &regions);
   report.bridge_links = count_bits(two_way) / 2;
   std::vector<std::uint8_t> mask(grid.size(), 0);
   for (std::size_t id = 0; id < lanes.lanes.size(); ++id) {
     detail::orient_lane(grid, lanes, static_cast<std::int32_t>(id), two_way, mask);
   }
-  const auto regions = static_cast<std::int32_t>(connected_components(grid).size.size());
   StrongComponents scc = strong_components(grid, mask);
   if (options.repair && scc.count > regions) {
     const std::vector<std::uint8_t> before = mask;
@@ -249,7 +248,7 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   report.free_components = regions;
   report.strongly_connected = scc.count == regions;
   built.aisles = detail::find_aisles(grid, lanes, mask, options);
-  built.graph = RoutingGraph::from_moves(grid, mask);
+  built.graph = RoutingGraph::from_moves(grid, std::move(mask));
   built.h_lane_of = std::move(lanes.h_lane);
   built.v_lane_of = std::move(lanes.v_lane);
   fill_report(grid, built, report);

@@ -15,7 +15,8 @@ namespace tracs {
 
 // Per cell, the moves whose link is a bridge of the undirected free-cell graph (removing it
 // disconnects its region). Set on both ends of each bridge; 0 for blocked cells.
-std::vector<std::uint8_t> bridge_moves(const Grid& grid);
+// When `regions` is given, it receives the number of connected free regions.
+std::vector<std::uint8_t> bridge_moves(const Grid& grid, std::int32_t* regions = nullptr);
 
 // Strongly connected components of the directed cell graph in which c -> step(c, m) exists
 // when moves[c] & m. Blocked cells get -1. Labels are 0..count-1; a label is finished before
