@@ -8,6 +8,7 @@ add_library(tracs
   grid_search.cpp
   input_error.cpp
   instance.cpp
+  lane_corners.cpp
   lanes.cpp
   map_io.cpp
   routing_graph.cpp

@@ -25,7 +25,18 @@ class Repair {
  public:
   Repair(const Grid& grid, LaneMap& lanes, std::vector<std::uint8_t>& two_way,
          std::vector<std::uint8_t>& mask, std::int32_t free_components)
-      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components) {}
+      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components) {
+    // Members of each corner group, grouped by representative (CSR).
+    const std::size_t n = lanes_.lanes.size();
+    group_begin_.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++group_begin_[lanes_.group[i] + 1];
+    for (std::size_t i = 0; i < n; ++i) group_begin_[i + 1] += group_begin_[i];
+    group_members_.resize(n);
+    std::vector<std::int32_t> fill(group_begin_.begin(), group_begin_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      group_members_[fill[lanes_.group[i]]++] = static_cast<std::int32_t>(i);
+    }
+  }
 
   StrongComponents run(StrongComponents scc, const GraphOptions& options, GraphReport& report) {
     scc = flip_lanes(std::move(scc), options.max_flip_trials, report);
@@ -50,6 +61,9 @@ class Repair {
   std::pair<int, int> piece(const Link& link) const;
   void make_two_way(const Link& link);
 
+  // Reverses every lane of a corner group.
+  void flip_group(std::int32_t group);
+
   StrongComponents flip_lanes(StrongComponents scc, int budget, GraphReport& report);
   StrongComponents add_two_way(StrongComponents scc, GraphReport& report);
 
@@ -58,6 +72,8 @@ class Repair {
   std::vector<std::uint8_t>& two_way_;
   std::vector<std::uint8_t>& mask_;
   std::int32_t regions_;
+  std::vector<std::int32_t> group_begin_;
+  std::vector<std::int32_t> group_members_;
 };
 
 std::vector<Link> Repair::boundary_links(const StrongComponents& scc, std::size_t per_scc,
@@ -131,27 +147,35 @@ void Repair::make_two_way(const Link& link) {
   detail::orient_lane(grid_, lanes_, id, two_way_, mask_);
 }
 
+void Repair::flip_group(std::int32_t group) {
+  for (std::int32_t i = group_begin_[group]; i < group_begin_[group + 1]; ++i) {
+    const std::int32_t id = group_members_[i];
+    auto& lane = lanes_.lanes[id];
+    lane.direction = opposite(lane.direction);
+    detail::orient_lane(grid_, lanes_, id, two_way_, mask_);
+  }
+}
+
 StrongComponents Repair::flip_lanes(StrongComponents scc, int budget, GraphReport& report) {
+  // Trial reversals of the corner groups crossing the boundary of a source or sink component,
+  // smallest components first; a reversal stays when it lowers the component count.
   std::vector<std::uint8_t> tried(lanes_.lanes.size(), 0);
   while (!connected(scc) && budget > 0) {
     bool accepted = false;
-    for (const Link& link : boundary_links(scc, 4, false)) {
-      const std::int32_t id = lane_of(link);
-      if (id < 0 || tried[id] || budget <= 0) continue;
-      tried[id] = 1;
+    for (const Link& link : boundary_links(scc, 64, false)) {
+      const std::int32_t group = lanes_.group[lane_of(link)];
+      if (tried[group] || budget <= 0) continue;
+      tried[group] = 1;
       --budget;
-      auto& lane = lanes_.lanes[id];
-      lane.direction = opposite(lane.direction);
-      detail::orient_lane(grid_, lanes_, id, two_way_, mask_);
+      flip_group(group);
       StrongComponents next = strong_components(grid_, mask_);
       if (next.count < scc.count) {
         scc = std::move(next);
-        ++report.flipped_lanes;
+        report.flipped_lanes += group_begin_[group + 1] - group_begin_[group];
         accepted = true;
         break;
       }
-      lane.direction = opposite(lane.direction);
-      detail::orient_lane(grid_, lanes_, id, two_way_, mask_);
+      flip_group(group);
     }
     if (!accepted) break;
   }
@@ -227,9 +251,9 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   BuiltGraph built;
   GraphReport& report = built.report;
   LaneMap lanes = detail::find_lanes(grid);
-  detail::assign_directions(grid, lanes);
   std::int32_t regions = 0;
   std::vector<std::uint8_t> two_way = bridge_moves(grid, &regions);
+  report.corner_conflicts = detail::assign_directions(grid, lanes, two_way);
   report.bridge_links = count_bits(two_way) / 2;
   std::vector<std::uint8_t> mask(grid.size(), 0);
   for (std::size_t id = 0; id < lanes.lanes.size(); ++id) {

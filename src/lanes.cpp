@@ -49,7 +49,7 @@ LaneMap find_lanes(const Grid& grid) {
   return out;
 }
 
-void assign_directions(const Grid& grid, LaneMap& lanes) {
+int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::uint8_t>& bridges) {
   const int w = grid.width();
   const int h = grid.height();
   std::vector<long long> score(lanes.lanes.size(), 0);
@@ -75,11 +75,11 @@ void assign_directions(const Grid& grid, LaneMap& lanes) {
     const int y = c / w;
     score[lanes.v_lane[c]] += vote(row_seen[y]++, row_total[y]);
   }
+  // In the corner solver's terms, a positive score prefers travel towards +x / +y.
   for (std::size_t i = 0; i < lanes.lanes.size(); ++i) {
-    Lane& lane = lanes.lanes[i];
-    const bool plus = score[i] >= 0;
-    lane.direction = lane.horizontal ? (plus ? kEast : kWest) : (plus ? kNorth : kSouth);
+    if (!lanes.lanes[i].horizontal) score[i] = -score[i];
   }
+  return resolve_corners(grid, lanes, score, bridges);
 }
 
 void orient_lane(const Grid& grid, const LaneMap& lanes, std::int32_t id,

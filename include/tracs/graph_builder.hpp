@@ -59,6 +59,7 @@ struct GraphReport {
   int components = 0;          // strongly connected components of the directed cell graph
   int free_components = 0;     // connected free regions of the grid
   bool strongly_connected = false;  // every free region is one strongly connected component
+  int corner_conflicts = 0;    // inside corners whose lanes could not both be satisfied
   int flipped_lanes = 0;       // lanes reversed by the repair
   int two_way_repairs = 0;     // lane pieces made two-way by the repair
   std::vector<Cell> repaired_cells;  // cells whose moves the repair changed, ascending
