@@ -253,7 +253,7 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   LaneMap lanes = detail::find_lanes(grid);
   std::int32_t regions = 0;
   std::vector<std::uint8_t> two_way = bridge_moves(grid, &regions);
-  report.corner_conflicts = detail::assign_directions(grid, lanes, two_way);
+  report.corner_conflicts = detail::assign_directions(grid, lanes, two_way, options.corner_rule);
   report.bridge_links = count_bits(two_way) / 2;
   std::vector<std::uint8_t> mask(grid.size(), 0);
   for (std::size_t id = 0; id < lanes.lanes.size(); ++id) {

@@ -57,11 +57,11 @@ class ParityUnionFind {
 }  // namespace
 
 int resolve_corners(const Grid& grid, LaneMap& lanes, const std::vector<long long>& forward_score,
-                    const std::vector<std::uint8_t>& bridges) {
+                    const std::vector<std::uint8_t>& bridges, bool corner_rule) {
   const std::size_t n = lanes.lanes.size();
   ParityUnionFind uf(n);
   int conflicts = 0;
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+  for (Cell c = 0; corner_rule && c < static_cast<Cell>(grid.size()); ++c) {
     const std::int32_t h = lanes.h_lane[c];
     const std::int32_t v = lanes.v_lane[c];
     if (h < 0 || v < 0) continue;

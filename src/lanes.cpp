@@ -49,7 +49,8 @@ LaneMap find_lanes(const Grid& grid) {
   return out;
 }
 
-int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::uint8_t>& bridges) {
+int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::uint8_t>& bridges,
+                      bool corner_rule) {
   const int w = grid.width();
   const int h = grid.height();
   std::vector<long long> score(lanes.lanes.size(), 0);
@@ -79,7 +80,7 @@ int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::u
   for (std::size_t i = 0; i < lanes.lanes.size(); ++i) {
     if (!lanes.lanes[i].horizontal) score[i] = -score[i];
   }
-  return resolve_corners(grid, lanes, score, bridges);
+  return resolve_corners(grid, lanes, score, bridges, corner_rule);
 }
 
 void orient_lane(const Grid& grid, const LaneMap& lanes, std::int32_t id,

@@ -34,7 +34,8 @@ LaneMap find_lanes(const Grid& grid);
 // the column, below (west if even); vertical lanes likewise from the left (north if even) or
 // the right (south if even). Lanes take the majority vote, subject to resolve_corners
 // (returns its conflict count).
-int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::uint8_t>& bridges);
+int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::uint8_t>& bridges,
+                      bool corner_rule);
 
 // Sets every lane's direction from `forward_score` (> 0 prefers +x / +y, weight = |score|),
 // subject to the corner rule: a cell whose only two links are the ends of a horizontal and of
@@ -45,8 +46,9 @@ int assign_directions(const Grid& grid, LaneMap& lanes, const std::vector<std::u
 // left to the strong-connectivity repair. Bridges do not count as links here (they are
 // two-way): a cell whose lane goes on only into a dead-end stub is still a corner.
 // Returns the number of conflicting corners.
+// With `corner_rule` false every lane is its own group and simply follows its score.
 int resolve_corners(const Grid& grid, LaneMap& lanes, const std::vector<long long>& forward_score,
-                    const std::vector<std::uint8_t>& bridges);
+                    const std::vector<std::uint8_t>& bridges, bool corner_rule);
 
 // Sets the bits of `mask` along lane `id`: its direction, both directions on links that are
 // flagged in `two_way` (per cell, moves whose link must stay two-way).

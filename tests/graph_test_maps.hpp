@@ -66,4 +66,33 @@ inline long long unreachable_pairs(const RoutingGraph& g) {
   return missing;
 }
 
+// Strong connectivity checked without Tarjan: from one cell of each region, a forward BFS
+// over allowed moves and a backward one (over moves into the cell) both cover the region.
+inline bool strongly_connected_by_bfs(const RoutingGraph& g) {
+  const Grid& grid = g.grid();
+  const Components regions = connected_components(grid);
+  std::vector<std::uint8_t> root_done(regions.size.size(), 0);
+  for (Cell s = 0; s < static_cast<Cell>(grid.size()); ++s) {
+    if (!grid.is_free(s) || root_done[regions.label[s]]) continue;
+    root_done[regions.label[s]] = 1;
+    for (bool forward : {true, false}) {
+      std::vector<std::uint8_t> seen(grid.size(), 0);
+      std::vector<Cell> queue{s};
+      seen[s] = 1;
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        for (Move m : kMoves) {
+          const Cell n = grid.step(queue[head], m);
+          const bool ok = forward ? g.allows(queue[head], n) : g.allows(n, queue[head]);
+          if (n != kNoCell && !seen[n] && ok) {
+            seen[n] = 1;
+            queue.push_back(n);
+          }
+        }
+      }
+      if (static_cast<std::int32_t>(queue.size()) != regions.size[regions.label[s]]) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace tracs::testing

@@ -185,6 +185,61 @@ TEST(GraphBuilder, IrregularShelvesAndPillars) {
   }
 }
 
+TEST(GraphBuilder, CornerRuleAvoidsTrapsAtInsideCorners) {
+  // The pillar at (4,3) makes (3,3) an inside corner: its row lane ends there and its column
+  // lane starts there. Alternation alone lets both enter (a trap); the corner rule does not.
+  const Grid g = grid_of({"..........",
+                          "..........",
+                          ".@@@.@@@..",
+                          "....@.....",
+                          "..........",
+                          ".........."});
+  GraphOptions raw;
+  raw.repair = false;
+  raw.corner_rule = false;
+  EXPECT_FALSE(build_routing_graph(g, raw).report.strongly_connected);
+  raw.corner_rule = true;
+  const BuiltGraph b = build_routing_graph(g, raw);
+  EXPECT_TRUE(b.report.strongly_connected);
+  const RoutingGraph& rg = b.graph;
+  const Cell corner = g.cell({3, 3});
+  EXPECT_TRUE(rg.allows(g.cell({2, 3}), corner) != rg.allows(g.cell({3, 4}), corner));
+  EXPECT_EQ(unreachable_pairs(rg), 0);
+}
+
+TEST(GraphBuilder, RepairReversesCornerGroupsBeforeAddingTwoWay) {
+  // A two-lane pocket (rows 5-6, x 4..9) entered only from the west on row 5 and left only to
+  // the east on row 6 (or the reverse): both lanes must run the same way, against the
+  // alternation.
+  const Grid g = grid_of({"@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+                          "@..........................@",
+                          "@..........................@",
+                          "@...@@@@@@.@@@@@@.@@@@@@...@",
+                          "@...@@@@@@.@@@@@@.@@@@@@...@",
+                          "@.........@........@.......@",
+                          "@..@.......................@",
+                          "@...@@@@@@.@@@@@@.@@@@@@...@",
+                          "@...@@@@@@.@@@@@@.@@@@@@...@",
+                          "@..........................@",
+                          "@..........................@",
+                          "@@@@@@@@@@@@@@@@@@@@@@@@@@@@"});
+  GraphOptions raw;
+  raw.repair = false;
+  const BuiltGraph before = build_routing_graph(g, raw);
+  EXPECT_FALSE(before.report.strongly_connected);
+  const BuiltGraph b = build_routing_graph(g);
+  EXPECT_TRUE(b.report.strongly_connected);
+  EXPECT_GT(b.report.flipped_lanes, 0);
+  EXPECT_EQ(b.report.two_way_repairs, 0);
+  EXPECT_EQ(b.report.two_way_cells, before.report.two_way_cells);
+  EXPECT_FALSE(b.report.repaired_cells.empty());
+  const std::uint8_t row5 = b.graph.moves(g.cell({6, 5})) & (kEast | kWest);
+  const std::uint8_t row6 = b.graph.moves(g.cell({6, 6})) & (kEast | kWest);
+  EXPECT_TRUE(row5 == kEast || row5 == kWest);
+  EXPECT_EQ(row5, row6);
+  EXPECT_EQ(unreachable_pairs(b.graph), 0);
+}
+
 TEST(GraphBuilder, DegenerateMaps) {
   {  // A lone corridor: every link is a bridge.
     const BuiltGraph b = build_routing_graph(grid_of({"......"}));

@@ -27,6 +27,9 @@ struct GraphOptions {
   int min_aisle_length = 3;
   // Cross aisles at most this wide that cut an aisle do not split it in the report.
   int max_crossing_gap = 3;
+  // Make the two lanes meeting at an inside corner one entering, one leaving (see
+  // resolve_corners in src/lanes.hpp); off only to measure what it buys.
+  bool corner_rule = true;
   // Repair strong connectivity (lane reversals, then two-way pieces). Without it the report
   // still says whether the result is strongly connected.
   bool repair = true;
