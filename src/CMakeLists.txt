@@ -2,6 +2,7 @@
 add_library(tracs
   aisles.cpp
   atomic_file.cpp
+  connectivity_repair.cpp
   graph_builder.cpp
   grid.cpp
   grid_connectivity.cpp

@@ -35,6 +35,9 @@ struct GraphOptions {
   bool repair = true;
   // Budget of trial lane reversals (each costs one SCC pass) before falling back to two-way.
   int max_flip_trials = 64;
+  // Rounds of local two-way repairs (one lane piece per sink component and round) before the
+  // global finish, which fixes everything in one pass but may choose longer pieces.
+  int two_way_rounds = 8;
 };
 
 // A straight corridor between obstacles, one lane of it: its cells in travel order.
