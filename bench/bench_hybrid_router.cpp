@@ -65,9 +65,16 @@ void BM_RouteAll1000Warehouse(benchmark::State& state) {
   const double queries = static_cast<double>(total.cache_hits + total.cache_misses);
   if (queries > 0) state.counters["cache_hit_rate"] = static_cast<double>(total.cache_hits) / queries;
 }
+// Warm: one router reused (for table:0 its cache then holds every pair).
 BENCHMARK(BM_RouteAll1000Warehouse)
-    ->ArgsProduct({{1, 2}, {1, 0}, {1, 0}})
+    ->ArgsProduct({{1, 2}, {1, 0}, {0}})
     ->ArgNames({"threads", "table", "cold"})
+    ->Unit(benchmark::kMillisecond);
+// Cold: the first route_all after construction; a table build per iteration, so few of them.
+BENCHMARK(BM_RouteAll1000Warehouse)
+    ->ArgsProduct({{1}, {1, 0}, {1}})
+    ->ArgNames({"threads", "table", "cold"})
+    ->Iterations(10)
     ->Unit(benchmark::kMillisecond);
 
 void BM_PrepareWarehouse(benchmark::State& state) {

@@ -37,19 +37,6 @@ void append_edge(const RoutingGraph& g, std::int32_t id, std::vector<Cell>& out)
   out.push_back(e.to);
 }
 
-// The graph leg from junction `from` to junction `to` read off the table's next hops.
-void append_table_route(const RoutingGraph& g, const JunctionTable& t, Cell from, Cell to,
-                        std::vector<Cell>& out) {
-  const std::int32_t dst = g.junction_index(to);
-  Cell at = from;
-  // A shortest route visits each junction at most once: the bound only guards corruption.
-  for (std::size_t guard = 0; at != to && guard <= t.junction_count(); ++guard) {
-    const std::int32_t id = g.out_edges(at)[t.next_slot(g.junction_index(at), dst)];
-    append_edge(g, id, out);
-    at = g.edges()[id].to;
-  }
-}
-
 }  // namespace
 
 HybridRouter::HybridRouter(const RoutingGraph& graph, RouterOptions options)
@@ -62,11 +49,42 @@ HybridRouter::HybridRouter(const RoutingGraph& graph, RouterOptions options)
     table_ = JunctionTable::build(graph_, options_.table_max_bytes, options_.threads);
   }
   if (!table_) cache_ = std::make_unique<GraphRouteCache>(graph_);
+  if (table_) {
+    const auto& js = graph_.junctions();
+    hop_to_.assign(js.size() * 4, -1);
+    hop_cells_begin_.assign(js.size() * 4 + 1, 0);
+    for (std::size_t j = 0; j < js.size(); ++j) {
+      const auto outs = graph_.out_edges(js[j]);
+      for (std::size_t slot = 0; slot < 4; ++slot) {
+        const std::size_t at = j * 4 + slot;
+        if (slot < outs.size()) {
+          const RoutingEdge& e = graph_.edges()[outs[slot]];
+          hop_to_[at] = graph_.junction_index(e.to);
+          hop_cells_.insert(hop_cells_.end(), e.cells.begin(), e.cells.end());
+          hop_cells_.push_back(e.to);
+        }
+        hop_cells_begin_[at + 1] = static_cast<std::int32_t>(hop_cells_.size());
+      }
+    }
+  }
   prepare_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                     .count();
 }
 
 HybridRouter::~HybridRouter() = default;
+
+// The graph leg between junction indices `from` and `to`, read off the table's next hops.
+void HybridRouter::append_table_route(std::int32_t from, std::int32_t to,
+                                      std::vector<Cell>& out) const {
+  std::int32_t at = from;
+  // A shortest route visits each junction at most once: the bound only guards corruption.
+  for (std::size_t guard = 0; at != to && guard <= table_->junction_count(); ++guard) {
+    const std::size_t hop = static_cast<std::size_t>(at) * 4 + table_->next_slot(at, to);
+    out.insert(out.end(), hop_cells_.begin() + hop_cells_begin_[hop],
+               hop_cells_.begin() + hop_cells_begin_[hop + 1]);
+    at = hop_to_[hop];
+  }
+}
 
 std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
                                            RouterStats& st) const {
@@ -129,7 +147,8 @@ std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
   }
   ws.entry.append_leg(best_in->junction, false, route);
   if (table_) {
-    append_table_route(graph_, *table_, best_in->junction, best_out->junction, route);
+    append_table_route(graph_.junction_index(best_in->junction),
+                       graph_.junction_index(best_out->junction), route);
   } else {
     for (std::int32_t id : best_graph.edges) append_edge(graph_, id, route);
   }

@@ -46,14 +46,14 @@ ReverseGraph reverse_of(const RoutingGraph& g) {
 
 // Dijkstra towards `target` over reversed edges with a bucket queue (integer lengths).
 // Returns false when some distance does not fit 16 bits.
-bool fill_row(const ReverseGraph& r, std::int32_t target, std::vector<std::int32_t>& dist,
-              std::vector<std::vector<std::int32_t>>& buckets, std::uint16_t* drow,
-              std::uint8_t* hrow) {
+bool fill_row(const ReverseGraph& r, std::int32_t target, const std::vector<std::size_t>& pos,
+              std::vector<std::int32_t>& dist, std::vector<std::vector<std::int32_t>>& buckets,
+              std::uint16_t* drow, std::uint8_t* hrow) {
   constexpr std::int32_t kInf = std::numeric_limits<std::int32_t>::max();
   std::fill(dist.begin(), dist.end(), kInf);
   const std::size_t nb = buckets.size();
   dist[target] = 0;
-  hrow[target] = 0;
+  hrow[pos[target]] = 0;
   buckets[0].push_back(target);
   std::size_t pending = 1;
   for (std::int64_t cur = 0; pending > 0; ++cur) {
@@ -66,7 +66,7 @@ bool fill_row(const ReverseGraph& r, std::int32_t target, std::vector<std::int32
         const std::int32_t nd = static_cast<std::int32_t>(cur) + r.length[at];
         if (nd < dist[a]) {
           dist[a] = nd;
-          hrow[a] = r.slot[at];
+          hrow[pos[a]] = r.slot[at];
           buckets[static_cast<std::size_t>(nd) % nb].push_back(a);
           ++pending;
         }
@@ -77,14 +77,23 @@ bool fill_row(const ReverseGraph& r, std::int32_t target, std::vector<std::int32
   }
   for (std::size_t a = 0; a < dist.size(); ++a) {
     if (dist[a] == kInf) {
-      drow[a] = JunctionTable::kNoPath;
+      drow[pos[a]] = JunctionTable::kNoPath;
     } else if (dist[a] >= JunctionTable::kNoPath) {
       return false;
     } else {
-      drow[a] = static_cast<std::uint16_t>(dist[a]);
+      drow[pos[a]] = static_cast<std::uint16_t>(dist[a]);
     }
   }
   return true;
+}
+
+std::uint64_t morton(Point p) {
+  std::uint64_t key = 0;
+  for (int bit = 0; bit < 31; ++bit) {
+    key |= static_cast<std::uint64_t>((p.x >> bit) & 1) << (2 * bit);
+    key |= static_cast<std::uint64_t>((p.y >> bit) & 1) << (2 * bit + 1);
+  }
+  return key;
 }
 
 }  // namespace
@@ -96,6 +105,15 @@ std::unique_ptr<JunctionTable> JunctionTable::build(const RoutingGraph& graph,
   const ReverseGraph r = reverse_of(graph);
   auto table = std::unique_ptr<JunctionTable>(new JunctionTable());
   table->count_ = n;
+  std::vector<std::int32_t> order(n);
+  for (std::size_t j = 0; j < n; ++j) order[j] = static_cast<std::int32_t>(j);
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t j = 0; j < n; ++j) key[j] = morton(graph.grid().point(graph.junctions()[j]));
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return key[a] < key[b];  // keys are distinct: one junction per cell
+  });
+  table->pos_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) table->pos_[order[i]] = i;
   table->dist_.assign(n * n, kNoPath);
   table->hop_.assign(n * n, 0);
   std::atomic<std::size_t> next{0};
@@ -104,8 +122,9 @@ std::unique_ptr<JunctionTable> JunctionTable::build(const RoutingGraph& graph,
     std::vector<std::int32_t> dist(n);
     std::vector<std::vector<std::int32_t>> buckets(static_cast<std::size_t>(r.max_length) + 1);
     for (std::size_t t = next++; t < n && ok; t = next++) {
-      if (!fill_row(r, static_cast<std::int32_t>(t), dist, buckets, &table->dist_[t * n],
-                    &table->hop_[t * n])) {
+      const std::size_t at = table->pos_[t] * n;
+      if (!fill_row(r, static_cast<std::int32_t>(t), table->pos_, dist, buckets,
+                    &table->dist_[at], &table->hop_[at])) {
         ok = false;
       }
     }

@@ -66,8 +66,15 @@ class HybridRouter {
  private:
   std::vector<Cell> route_with(Workspace& ws, Cell start, Cell goal, RouterStats& local) const;
 
+  void append_table_route(std::int32_t from, std::int32_t to, std::vector<Cell>& out) const;
+
   const RoutingGraph& graph_;
   RouterOptions options_;
+  // The graph in flat arrays for the table walk: per junction index j and out-edge slot s
+  // (at j * 4 + s, at most 4 moves leave a cell), the edge's end junction index and its cells.
+  std::vector<std::int32_t> hop_to_;
+  std::vector<std::int32_t> hop_cells_begin_;  // into hop_cells_, the interior then the end
+  std::vector<Cell> hop_cells_;
   std::unique_ptr<JunctionTable> table_;
   std::unique_ptr<GraphRouteCache> cache_;
   std::unique_ptr<Workspace> own_;

@@ -25,21 +25,24 @@ class JunctionTable {
 
   // Moves from junction index `from` to junction index `to`; -1 when unreachable.
   int distance(std::int32_t from, std::int32_t to) const {
-    const std::uint16_t d = dist_[row(to) + static_cast<std::size_t>(from)];
+    const std::uint16_t d = dist_[row(to) + pos_[from]];
     return d == kNoPath ? -1 : d;
   }
   // Position in out_edges(junction `from`) of the first edge of a shortest route to `to`.
   std::uint8_t next_slot(std::int32_t from, std::int32_t to) const {
-    return hop_[row(to) + static_cast<std::size_t>(from)];
+    return hop_[row(to) + pos_[from]];
   }
   std::size_t junction_count() const { return count_; }
   std::size_t bytes() const { return dist_.size() * 3; }
 
  private:
-  // Target-major: a route towards `to` reads one contiguous row.
-  std::size_t row(std::int32_t to) const { return static_cast<std::size_t>(to) * count_; }
+  // Target-major: a route towards `to` reads one row. Within it, junctions are in Morton
+  // (Z-curve) order of their cells, so the junctions along a route, horizontal or vertical,
+  // share cache lines; in scan order every vertical step would be another line.
+  std::size_t row(std::int32_t to) const { return pos_[to] * count_; }
 
   std::size_t count_ = 0;
+  std::vector<std::size_t> pos_;  // junction index -> position in a row
   std::vector<std::uint16_t> dist_;
   std::vector<std::uint8_t> hop_;
 };
