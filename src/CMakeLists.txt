@@ -10,6 +10,7 @@ add_library(tracs
   hybrid_router.cpp
   input_error.cpp
   instance.cpp
+  json_lines.cpp
   junction_table.cpp
   lanes.cpp
   local_access.cpp
@@ -18,7 +19,12 @@ add_library(tracs
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
+  solution_io.cpp
+  solution_json_io.cpp
+  solution_text_io.cpp
   text_lines.cpp
+  validator.cpp
+  warehouse_generator.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
 target_include_directories(tracs PUBLIC
