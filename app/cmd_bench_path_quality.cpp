@@ -1,4 +1,4 @@
-// `tracs bench path-quality`: route / shortest-path ratios of HybridRouter per distance
+// `tracs bench path-quality (--map M | --preset NAME)`: route / shortest-path ratios of HybridRouter per distance
 // bucket (SPEC §2 and §5, paper sec. III "Path Quality"): pairs.csv, summary.csv, summary.md
 // and path_quality.png in the output directory.
 #include <fmt/format.h>
@@ -15,6 +15,7 @@
 #include "tracs/graph_builder.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/path_quality.hpp"
+#include "tracs/warehouse_generator.hpp"
 
 namespace tracs::cli {
 
@@ -22,6 +23,7 @@ namespace {
 
 struct PathQualityArgs {
   std::string map;
+  std::string preset;
   std::string out;
   int pairs = 200;
   std::uint64_t seed = 1;
@@ -87,8 +89,9 @@ void write_summary_md(const std::filesystem::path& file, const std::string& sour
 }
 
 int run_path_quality(const PathQualityArgs& a) {
-  const Grid grid = read_map(a.map);
-  const std::string source = std::filesystem::path(a.map).filename().string();
+  const Grid grid = a.map.empty() ? generate_warehouse(warehouse_preset(a.preset)) : read_map(a.map);
+  const std::string source =
+      a.map.empty() ? "preset " + a.preset : std::filesystem::path(a.map).filename().string();
   using Clock = std::chrono::steady_clock;
   auto ms_since = [](Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -133,7 +136,12 @@ void add_path_quality_bench(CLI::App& bench, Runner& run) {
   auto args = std::make_shared<PathQualityArgs>();
   CLI::App* cmd = bench.add_subcommand(
       "path-quality", "Route length over shortest grid distance, per distance bucket");
-  cmd->add_option("--map", args->map, "MovingAI .map file")->required()->check(CLI::ExistingFile);
+  auto* map = cmd->add_option("--map", args->map, "MovingAI .map file")->check(CLI::ExistingFile);
+  std::string presets;
+  for (const auto& n : warehouse_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  auto* preset = cmd->add_option("--preset", args->preset,
+                                 "Generated warehouse instead of a map file: " + presets);
+  map->excludes(preset);
   cmd->add_option("--pairs", args->pairs, "Start-goal pairs per distance bucket")
       ->capture_default_str()
       ->check(CLI::Range(1, 1'000'000));
@@ -148,7 +156,10 @@ void add_path_quality_bench(CLI::App& bench, Runner& run) {
   cmd->add_option("--threads", args->router.threads, "Routing threads")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
-  cmd->callback([args, &run] { run = [args] { return run_path_quality(*args); }; });
+  cmd->callback([args, &run] {
+    if (args->map.empty() && args->preset.empty()) throw CLI::RequiredError("--map or --preset");
+    run = [args] { return run_path_quality(*args); };
+  });
 }
 
 }  // namespace tracs::cli
