@@ -9,6 +9,8 @@
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/scen_io.hpp"
+#include "tracs/solution_io.hpp"
+#include "tracs/validator.hpp"
 
 namespace tracs {
 namespace {
@@ -46,6 +48,23 @@ TEST(FuzzRegressions, ScenInputsParseOrFailCleanly) {
       const Scenario s = read_scen(f);
       const Instance inst = make_instance(grid, s, s.rows.size());
       EXPECT_EQ(inst.size(), s.rows.size());
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos);
+    }
+  }
+}
+
+TEST(FuzzRegressions, SolutionInputsParseAndValidateOrFailCleanly) {
+  const Grid grid(4, 3, {1, 1, 1, 1, 1, 0, 1, 1, 1, 1, 0, 1});
+  const Instance inst{{0, 3}, {3, 8}};
+  const auto files = inputs("solution");
+  ASSERT_FALSE(files.empty());
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    try {
+      const SolutionFile file = read_solution(f, grid);
+      const ValidationReport r = validate_solution(grid, inst, file.solution);
+      EXPECT_EQ(r.valid, r.violations.empty());
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos);
     }
