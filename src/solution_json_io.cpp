@@ -112,6 +112,8 @@ class JsonReader {
     f.starts.assign(n, Point{});
     f.goals.assign(n, Point{});
     std::vector<bool> seen(n, false);
+    bool all_starts = true;
+    bool all_goals = true;
     for (std::size_t k = 0; k < n; ++k) {
       const JsonPath at{"agents", std::to_string(k)};
       const json& a = agents[k];
@@ -126,6 +128,8 @@ class JsonReader {
       }
       if (seen[id]) fail({"agents", std::to_string(k), "id"}, fmt::format("id {} given twice", id));
       seen[id] = true;
+      all_starts = all_starts && a.contains("start");
+      all_goals = all_goals && a.contains("goal");
       if (a.contains("start")) f.starts[id] = point(a["start"], {"agents", std::to_string(k), "start"});
       if (a.contains("goal")) f.goals[id] = point(a["goal"], {"agents", std::to_string(k), "goal"});
       if (!a.contains("path")) fail(at, "agent has no \"path\"");
@@ -139,6 +143,9 @@ class JsonReader {
         }
       }
     }
+    // Claims are all or nothing: a partial list would read as (0,0) for the rest.
+    if (!all_starts) f.starts.clear();
+    if (!all_goals) f.goals.clear();
   }
 
   const std::string& text_;

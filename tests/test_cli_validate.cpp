@@ -112,6 +112,21 @@ TEST(CliValidate, VariantFromJsonAndOverride) {
             std::string::npos) << r.output;
 }
 
+TEST(CliValidate, WrongHeaderClaimsAreWarnedAbout) {
+  TempDir dir("validate-claims");
+  const std::string map = dir.file("v.map", kMap);
+  const std::string s = dir.file("v.scen", kScenA);
+  const std::string p = dir.file(
+      "p.txt", "agents=2\nsoc=99\nmakespan=3\nstarts=(0,0),(4,1),\ngoals=(3,0),(3,2),\nsolution=\n"
+               "0:(0,0),(4,2),\n1:(1,0),(3,2),\n2:(2,0),(3,2),\n3:(3,0),(3,2),\n");
+  const auto r = run_cli(fmt::format("validate --map {} --scen {} -N 2 --solution {}", map, s, p));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid soc=4 makespan=3\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: the file claims soc=99 makespan=3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: the file's starts= differ from the scen"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("goals="), std::string::npos) << r.output;
+}
+
 TEST(CliValidate, UnreadableInputExitsTwo) {
   TempDir dir("validate-bad");
   const std::string map = dir.file("v.map", kMap);

@@ -236,6 +236,8 @@ TEST(SolutionIo, JsonAgentsInAnyOrderAndHoles) {
   EXPECT_EQ(f.solution.variant, Variant::kStay);
   EXPECT_EQ(f.solution.paths[0], (std::vector<Cell>{0, kNoCell, 2}));
   EXPECT_EQ(f.solution.paths[1], (std::vector<Cell>{3}));
+  EXPECT_TRUE(f.starts.empty());  // no agent states its start
+  EXPECT_TRUE(f.goals.empty());
 }
 
 TEST(SolutionIo, JsonErrors) {
