@@ -97,18 +97,19 @@ void add_warehouse(CLI::App& gen, Runner& run) {
   for (const auto& n : warehouse_preset_names()) names += (names.empty() ? "" : ", ") + n;
   CLI::App* cmd = gen.add_subcommand(
       "warehouse", "Write a MovingAI .map of a warehouse from a preset and/or layout parameters");
+  const WarehouseLayout d;  // defaults without --preset
   cmd->add_option("--preset", a->preset, "preset (height x width): " + names);
   cmd->add_option("-o,--output", a->out, "output .map file")->required();
-  cmd->add_option("--shelf-length", a->shelf_length, "cells of a shelf block along its aisle");
-  cmd->add_option("--shelf-depth", a->shelf_depth, "rows of a shelf block");
-  cmd->add_option("--aisle-width", a->aisle_width, "free rows between shelf blocks");
-  cmd->add_option("--cross-aisle-width", a->cross_aisle_width, "free columns between shelf blocks");
-  cmd->add_option("--block-rows", a->block_rows, "shelf blocks top to bottom");
-  cmd->add_option("--block-cols", a->block_cols, "shelf blocks left to right");
-  cmd->add_option("--border", a->border, "free corridor around the shelf area");
-  cmd->add_option("--workstation-width", a->workstation_width, "open area at each side");
-  cmd->add_option("--workstation-left", a->workstation_left, "open area at the left");
-  cmd->add_option("--workstation-right", a->workstation_right, "open area at the right");
+  cmd->add_option("--shelf-length", a->shelf_length, fmt::format("{} (default {})", "cells of a shelf block along its aisle", d.shelf_length));
+  cmd->add_option("--shelf-depth", a->shelf_depth, fmt::format("{} (default {})", "rows of a shelf block", d.shelf_depth));
+  cmd->add_option("--aisle-width", a->aisle_width, fmt::format("{} (default {})", "free rows between shelf blocks", d.aisle_width));
+  cmd->add_option("--cross-aisle-width", a->cross_aisle_width, fmt::format("{} (default {})", "free columns between shelf blocks", d.cross_aisle_width));
+  cmd->add_option("--block-rows", a->block_rows, fmt::format("{} (default {})", "shelf blocks top to bottom", d.block_rows));
+  cmd->add_option("--block-cols", a->block_cols, fmt::format("{} (default {})", "shelf blocks left to right", d.block_cols));
+  cmd->add_option("--border", a->border, fmt::format("{} (default {})", "free corridor around the shelf area", d.border));
+  cmd->add_option("--workstation-width", a->workstation_width, fmt::format("{} (default {})", "open area at each side", d.workstation_left));
+  cmd->add_option("--workstation-left", a->workstation_left, fmt::format("{} (default {})", "open area at the left", d.workstation_left));
+  cmd->add_option("--workstation-right", a->workstation_right, fmt::format("{} (default {})", "open area at the right", d.workstation_right));
   cmd->add_flag("--no-wall", a->no_wall, "no ring of blocked cells around the map");
   cmd->callback([a, &run] { run = [a] { return run_generate_warehouse(*a); }; });
 }
