@@ -8,6 +8,7 @@
 #include "graph_test_maps.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/grid_connectivity.hpp"
+#include "tracs/warehouse_generator.hpp"
 
 namespace tracs {
 namespace {
@@ -287,6 +288,18 @@ TEST(GraphBuilder, MovingAiWarehousesStronglyConnectedWithOneWayAisles) {
       }
     }
     EXPECT_EQ(b.report.junctions, static_cast<int>(b.graph.junctions().size()));
+  }
+}
+
+TEST(GraphBuilder, GeneratedPresetsStronglyConnectedWithOneWayAisles) {
+  for (const char* preset : {"81x125", "207x457"}) {
+    const Grid g = generate_warehouse(warehouse_preset(preset));
+    const BuiltGraph b = build_routing_graph(g);
+    EXPECT_TRUE(b.report.strongly_connected) << preset;
+    EXPECT_EQ(b.report.two_way_cells, 0) << preset;
+    EXPECT_GT(b.report.aisles, 0) << preset;
+    for (const Aisle& a : b.aisles) EXPECT_FALSE(a.two_way) << preset;
+    EXPECT_LE(same_direction_neighbours(g, b.aisles), 1) << preset;
   }
 }
 
