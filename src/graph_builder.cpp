@@ -40,6 +40,14 @@ void fill_report(const Grid& grid, const BuiltGraph& built, GraphReport& r) {
       ++r.one_way_cells;
     }
     if (!in_aisle[c]) ++r.open_area_cells;
+    // Two-way links between cells that are both outside segments (counted once, east/south).
+    for (Move m : {kEast, kSouth}) {
+      const Cell n = grid.step(c, m);
+      if (n != kNoCell && g.allows(c, n) && g.allows(n, c) && !g.is_two_way(c) &&
+          !g.is_two_way(n)) {
+        ++r.bare_two_way_links;
+      }
+    }
   }
 }
 

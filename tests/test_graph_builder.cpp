@@ -84,6 +84,7 @@ TEST(GraphBuilder, DeadEndStubAndLoneCorridorStayTwoWay) {
   EXPECT_EQ(b.report.two_way_cells, 8);
   EXPECT_EQ(b.report.bridge_links, 9);
   EXPECT_EQ(b.report.segments, 2);
+  EXPECT_EQ(b.report.bare_two_way_links, 0);
   EXPECT_TRUE(b.report.strongly_connected);
   EXPECT_EQ(unreachable_pairs(rg), 0);
   // The corridor and the stub are the only aisles, both two-way.
@@ -256,6 +257,14 @@ TEST(GraphBuilder, DegenerateMaps) {
     EXPECT_EQ(b.report.isolated_cells, 2);
     EXPECT_TRUE(b.report.strongly_connected);
   }
+  {  // Two 2x2 rings joined by one link: a bridge between two cells that stay one-way.
+    const BuiltGraph b = build_routing_graph(grid_of({"..@@", "....", "@@.."}));
+    EXPECT_TRUE(b.report.strongly_connected);
+    EXPECT_EQ(b.report.bridge_links, 1);
+    EXPECT_EQ(b.report.two_way_cells, 0);
+    EXPECT_EQ(b.report.bare_two_way_links, 1);
+    EXPECT_EQ(unreachable_pairs(b.graph), 0);
+  }
   {  // Nothing free.
     const BuiltGraph b = build_routing_graph(grid_of({"@@", "@@"}));
     EXPECT_EQ(b.report.components, 0);
@@ -278,6 +287,7 @@ TEST(GraphBuilder, MovingAiWarehousesStronglyConnectedWithOneWayAisles) {
     EXPECT_TRUE(b.report.strongly_connected) << name;
     EXPECT_EQ(b.report.components, 1) << name;
     EXPECT_EQ(b.report.two_way_cells, 0) << name;
+    EXPECT_EQ(b.report.bare_two_way_links, 0) << name;
     EXPECT_GT(b.report.aisles, 0) << name;
     for (const Aisle& a : b.aisles) EXPECT_FALSE(a.two_way) << name;
     EXPECT_LE(same_direction_neighbours(g, b.aisles), 1) << name;

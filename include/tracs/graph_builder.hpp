@@ -61,6 +61,9 @@ struct GraphReport {
   int isolated_cells = 0;      // free cells without any free neighbour
   int open_area_cells = 0;     // free cells in no aisle
   int segments = 0;            // two-way segments (mutually exclusive resources)
+  // Two-way links joining two cells that both keep one-way links, so no segment covers them
+  // (RoutingEdge::two_way with no interior cells); the scheduler must guard them itself.
+  int bare_two_way_links = 0;
   int bridge_links = 0;        // links kept two-way because they are bridges
   int components = 0;          // strongly connected components of the directed cell graph
   int free_components = 0;     // connected free regions of the grid
