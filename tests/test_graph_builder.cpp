@@ -8,6 +8,7 @@
 #include "graph_test_maps.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/grid_connectivity.hpp"
+#include "tracs/warehouse_generator.hpp"
 
 namespace tracs {
 namespace {
@@ -83,6 +84,7 @@ TEST(GraphBuilder, DeadEndStubAndLoneCorridorStayTwoWay) {
   EXPECT_EQ(b.report.two_way_cells, 8);
   EXPECT_EQ(b.report.bridge_links, 9);
   EXPECT_EQ(b.report.segments, 2);
+  EXPECT_EQ(b.report.bare_two_way_links, 0);
   EXPECT_TRUE(b.report.strongly_connected);
   EXPECT_EQ(unreachable_pairs(rg), 0);
   // The corridor and the stub are the only aisles, both two-way.
@@ -255,6 +257,14 @@ TEST(GraphBuilder, DegenerateMaps) {
     EXPECT_EQ(b.report.isolated_cells, 2);
     EXPECT_TRUE(b.report.strongly_connected);
   }
+  {  // Two 2x2 rings joined by one link: a bridge between two cells that stay one-way.
+    const BuiltGraph b = build_routing_graph(grid_of({"..@@", "....", "@@.."}));
+    EXPECT_TRUE(b.report.strongly_connected);
+    EXPECT_EQ(b.report.bridge_links, 1);
+    EXPECT_EQ(b.report.two_way_cells, 0);
+    EXPECT_EQ(b.report.bare_two_way_links, 1);
+    EXPECT_EQ(unreachable_pairs(b.graph), 0);
+  }
   {  // Nothing free.
     const BuiltGraph b = build_routing_graph(grid_of({"@@", "@@"}));
     EXPECT_EQ(b.report.components, 0);
@@ -277,6 +287,7 @@ TEST(GraphBuilder, MovingAiWarehousesStronglyConnectedWithOneWayAisles) {
     EXPECT_TRUE(b.report.strongly_connected) << name;
     EXPECT_EQ(b.report.components, 1) << name;
     EXPECT_EQ(b.report.two_way_cells, 0) << name;
+    EXPECT_EQ(b.report.bare_two_way_links, 0) << name;
     EXPECT_GT(b.report.aisles, 0) << name;
     for (const Aisle& a : b.aisles) EXPECT_FALSE(a.two_way) << name;
     EXPECT_LE(same_direction_neighbours(g, b.aisles), 1) << name;
@@ -287,6 +298,18 @@ TEST(GraphBuilder, MovingAiWarehousesStronglyConnectedWithOneWayAisles) {
       }
     }
     EXPECT_EQ(b.report.junctions, static_cast<int>(b.graph.junctions().size()));
+  }
+}
+
+TEST(GraphBuilder, GeneratedPresetsStronglyConnectedWithOneWayAisles) {
+  for (const char* preset : {"81x125", "207x457"}) {
+    const Grid g = generate_warehouse(warehouse_preset(preset));
+    const BuiltGraph b = build_routing_graph(g);
+    EXPECT_TRUE(b.report.strongly_connected) << preset;
+    EXPECT_EQ(b.report.two_way_cells, 0) << preset;
+    EXPECT_GT(b.report.aisles, 0) << preset;
+    for (const Aisle& a : b.aisles) EXPECT_FALSE(a.two_way) << preset;
+    EXPECT_LE(same_direction_neighbours(g, b.aisles), 1) << preset;
   }
 }
 
