@@ -1,6 +1,8 @@
 # The library: grid and formats -> routing graph -> routing -> scheduling -> validation/metrics.
 add_library(tracs
   atomic_file.cpp
+  cell_search.cpp
+  edge_scheduler.cpp
   grid.cpp
   grid_search.cpp
   input_error.cpp
@@ -8,7 +10,12 @@ add_library(tracs
   map_io.cpp
   routing_graph.cpp
   scen_io.cpp
+  scheduler_admission.cpp
+  scheduler_recovery.cpp
+  scheduler_resolve.cpp
+  scheduler_watchdog.cpp
   solution.cpp
+  termination.cpp
   text_lines.cpp
 )
 add_library(tracs::tracs ALIAS tracs)

@@ -1,0 +1,40 @@
+// Shortest paths on the directed cell graph of a RoutingGraph (its allowed moves), where
+// entering a cell may cost extra. The scheduler uses it for detours around parked robots and
+// for the loops a parked robot drives to make way (TRACS paper, sec. II-C); the planner uses it
+// as a route fallback. Reuses its arrays between searches: no allocation once warm.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tracs/routing_graph.hpp"
+
+namespace tracs {
+
+class CellSearch {
+ public:
+  explicit CellSearch(const RoutingGraph& graph);
+
+  // Cheapest path from `from` to `to` (both included in `out`) along allowed moves. Entering
+  // cell c costs 1 + penalty[c] (an empty span: no penalties). A* with the Manhattan heuristic,
+  // ties broken by cell id, so results are deterministic. Returns false (out emptied) when `to`
+  // is unreachable or more than `max_expansions` cells (0: no bound) were expanded.
+  bool find(Cell from, Cell to, std::span<const std::int32_t> penalty, std::vector<Cell>& out,
+            std::size_t max_expansions = 0);
+
+  std::size_t last_expansions() const { return expansions_; }
+
+ private:
+  const RoutingGraph* graph_;
+  int width_;
+  std::vector<std::int32_t> cost_;
+  std::vector<Cell> parent_;
+  std::vector<std::uint32_t> seen_;
+  std::vector<std::uint32_t> closed_;
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint64_t> heap_;
+  std::size_t expansions_ = 0;
+};
+
+}  // namespace tracs

@@ -1,0 +1,70 @@
+#include "tracs/cell_search.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <functional>
+
+namespace tracs {
+
+CellSearch::CellSearch(const RoutingGraph& graph)
+    : graph_(&graph),
+      width_(graph.grid().width()),
+      cost_(graph.grid().size(), 0),
+      parent_(graph.grid().size(), kNoCell),
+      seen_(graph.grid().size(), 0),
+      closed_(graph.grid().size(), 0) {}
+
+bool CellSearch::find(Cell from, Cell to, std::span<const std::int32_t> penalty,
+                      std::vector<Cell>& out, std::size_t max_expansions) {
+  out.clear();
+  expansions_ = 0;
+  const Grid& grid = graph_->grid();
+  if (!grid.is_free(from) || !grid.is_free(to)) return false;
+  if (++stamp_ == 0) {  // wrapped: forget every old mark
+    std::fill(seen_.begin(), seen_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    stamp_ = 1;
+  }
+  const int tx = to % width_;
+  const int ty = to / width_;
+  auto h = [&](Cell c) { return std::abs(c % width_ - tx) + std::abs(c / width_ - ty); };
+  // Key: f in the high bits, cell id in the low 32 bits (deterministic ties).
+  auto key = [](std::int64_t f, Cell c) {
+    return (static_cast<std::uint64_t>(f) << 32) | static_cast<std::uint32_t>(c);
+  };
+  heap_.clear();
+  seen_[from] = stamp_;
+  cost_[from] = 0;
+  parent_[from] = kNoCell;
+  heap_.push_back(key(h(from), from));
+  const auto cmp = std::greater<std::uint64_t>();
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), cmp);
+    const Cell c = static_cast<Cell>(heap_.back() & 0xffffffffu);
+    heap_.pop_back();
+    if (closed_[c] == stamp_) continue;
+    closed_[c] = stamp_;
+    if (c == to) break;
+    if (max_expansions != 0 && ++expansions_ > max_expansions) return false;
+    const std::uint8_t moves = graph_->moves(c);
+    for (Move m : kMoves) {
+      if (!(moves & m)) continue;
+      const Cell n = grid.step(c, m);
+      if (n == kNoCell || closed_[n] == stamp_) continue;
+      const std::int32_t extra = penalty.empty() ? 0 : penalty[n];
+      const std::int32_t g = cost_[c] + 1 + extra;
+      if (seen_[n] == stamp_ && cost_[n] <= g) continue;
+      seen_[n] = stamp_;
+      cost_[n] = g;
+      parent_[n] = c;
+      heap_.push_back(key(g + h(n), n));
+      std::push_heap(heap_.begin(), heap_.end(), cmp);
+    }
+  }
+  if (closed_[to] != stamp_) return false;
+  for (Cell c = to; c != kNoCell; c = parent_[c]) out.push_back(c);
+  std::reverse(out.begin(), out.end());
+  return true;
+}
+
+}  // namespace tracs

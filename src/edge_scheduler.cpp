@@ -1,0 +1,235 @@
+// The scheduling loop of Algorithm 2: requests, admission, cell queues, dependency chains,
+// recovery, then advance time.
+#include "tracs/edge_scheduler.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "scheduler_state.hpp"
+#include "scheduler_watchdog.hpp"
+
+namespace tracs {
+
+namespace sched {
+
+State::State(const RoutingGraph& g, const SchedulerOptions& o)
+    : graph(g), grid(g.grid()), opt(o), search(g) {
+  const std::size_t cells = grid.size();
+  occ.assign(cells, kNone);
+  claim.assign(cells, kNone);
+  claim_step.assign(cells, -1);
+  penalty.assign(cells, 0);
+  decision.assign(cells, 0);
+  for (Cell c = 0; c < static_cast<Cell>(cells); ++c) {
+    int out = 0;
+    for (Move m : kMoves) out += (g.moves(c) & m) != 0;
+    decision[c] = out > 1;
+  }
+  const std::size_t edges = g.edges().size();
+  edge_load.assign(edges, 0);
+  edge_cap.assign(edges, 1);
+  edge_entry.assign(edges, std::numeric_limits<std::int64_t>::min() / 2);
+  for (std::size_t e = 0; e < edges; ++e) {
+    const double cap = std::floor(opt.rho * g.edges()[e].length());
+    edge_cap[e] = std::max(1, static_cast<int>(cap));
+  }
+  const auto segs = static_cast<std::size_t>(g.segment_count());
+  seg_inside.assign(segs, 0);
+  seg_key.assign(segs, 0);
+  seg_lane.assign(segs, 1);
+  seg_ask_step.assign(segs, -1);
+  seg_ask_key.assign(segs, 0);
+  for (Cell c = 0; c < static_cast<Cell>(cells); ++c) {
+    const std::int32_t seg = g.segment_of(c);
+    if (seg < 0) continue;
+    int links = 0;
+    for (Move m : kMoves) {
+      const Cell n = grid.step(c, m);
+      links += n != kNoCell && g.segment_of(n) == seg;
+    }
+    if (links > 2) seg_lane[seg] = 0;  // an open two-way area, not a lane: no direction lock
+  }
+}
+
+namespace {
+
+bool route_ok(const RoutingGraph& g, const std::vector<Cell>& route, Cell start, Cell goal) {
+  if (route.empty() || route.front() != start || route.back() != goal) return false;
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    if (!g.allows(route[k - 1], route[k])) return false;
+  }
+  return true;
+}
+
+void arrive(State& s, std::int32_t i) {
+  Robot& r = s.robots[i];
+  count_out(s, i);
+  ++s.finished;
+  r.wait = 0;
+  if (s.opt.variant == Variant::kStay) {
+    r.phase = Phase::kParked;
+    s.penalty[r.cell] = s.opt.park_penalty;
+  } else {
+    r.phase = Phase::kGone;  // still on its goal at this step; the cell frees at the next one
+  }
+}
+
+// Recovery after resolution: parked robots in the way leave on a loop; one of two robots that
+// face each other steps aside.
+void react(State& s, std::int32_t i) {
+  Robot& r = s.robots[i];
+  const std::int32_t o = s.occ[s.want[i]];
+  if (o < 0) return;
+  Robot& other = s.robots[o];
+  if (other.phase == Phase::kParked) {
+    if (s.req[i] == Request::kStays) yield_for(s, o, i);
+    return;
+  }
+  const bool facing = s.want[o] == r.cell;
+  if (facing && r.wait >= s.opt.unstick_wait && (i > o || other.reroutes >= s.opt.max_reroutes)) {
+    if (!step_aside(s, i, s.want[i])) step_aside(s, o, r.cell);
+  }
+}
+
+}  // namespace
+
+}  // namespace sched
+
+EdgeScheduler::EdgeScheduler(const RoutingGraph& graph, SchedulerOptions options)
+    : graph_(&graph), options_(options) {
+  if (!(options_.rho > 0.0 && options_.rho <= 1.0)) {
+    throw std::invalid_argument("EdgeScheduler: rho must be in (0, 1]");
+  }
+  if (options_.headway < 0) throw std::invalid_argument("EdgeScheduler: headway must be >= 0");
+}
+
+ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<Cell>> routes,
+                                  const Termination& stop) const {
+  using namespace sched;
+  const auto n = static_cast<std::int32_t>(inst.size());
+  if (routes.size() != inst.size() || inst.goals.size() != inst.size()) {
+    throw std::invalid_argument("EdgeScheduler::run: one route per robot expected");
+  }
+  State s(*graph_, options_);
+  ScheduleResult out;
+  out.solution.variant = options_.variant;
+  s.robots.resize(n);
+  s.want.assign(n, kNoCell);
+  s.req.assign(n, Request::kNone);
+  s.stack_at.assign(n, 0);
+  for (std::int32_t i = 0; i < n; ++i) {
+    Robot& r = s.robots[i];
+    r.cell = inst.starts[i];
+    r.goal = inst.goals[i];
+    if (!s.grid.is_free(r.cell) || !s.grid.is_free(r.goal) || s.occ[r.cell] >= 0) {
+      throw std::invalid_argument(fmt::format("EdgeScheduler::run: robot {} has a bad or shared start", i));
+    }
+    s.occ[r.cell] = i;
+    r.route = std::move(routes[i]);
+    if (!route_ok(*graph_, r.route, r.cell, r.goal) &&
+        !s.search.find(r.cell, r.goal, {}, r.route)) {
+      out.status = PlanStatus::kNoRoute;
+      const Point a = s.grid.point(r.cell);
+      const Point b = s.grid.point(r.goal);
+      out.message = fmt::format("robot {}: no route from ({},{}) to ({},{}) along the allowed moves",
+                                i, a.x, a.y, b.x, b.y);
+      return out;
+    }
+    r.path.reserve(r.route.size() + r.route.size() / 2 + 8);
+    r.path.push_back(r.cell);
+  }
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.robots[i].route.size() == 1) {
+      arrive(s, i);
+    } else {
+      count_in(s, i);
+    }
+  }
+  Watchdog watchdog(s);
+  std::vector<std::int32_t> vanishing;
+  std::vector<std::int32_t> movers;
+  for (;; ++s.t) {
+    for (std::int32_t i : vanishing) s.occ[s.robots[i].cell] = kNone;
+    vanishing.clear();
+    if (s.finished == n) break;
+    if (auto why = stop.check(s.t)) {
+      out.status = *why;
+      out.message = fmt::format("{} at step {} with {} of {} robots unfinished: {}", to_string(*why),
+                                s.t, n - s.finished, n, describe_unfinished(s, 8));
+      break;
+    }
+    if (auto why = watchdog.check(s)) {
+      out.status = PlanStatus::kNoProgress;
+      out.message = *why;
+      break;
+    }
+    // Requests: the next cell of every moving robot's route (detours first, where cheap).
+    for (std::int32_t i = 0; i < n; ++i) {
+      Robot& r = s.robots[i];
+      if (r.phase != Phase::kMoving) {
+        s.want[i] = kNoCell;
+        s.req[i] = Request::kNone;
+        continue;
+      }
+      if (options_.detours && options_.variant == Variant::kStay && s.decision[r.cell]) {
+        try_detour(s, i);
+      }
+      s.want[i] = r.route[r.pos + 1];
+      s.req[i] = Request::kAsked;
+    }
+    for (std::int32_t i = 0; i < n; ++i) {
+      if (s.req[i] == Request::kAsked && !admit(s, i)) s.req[i] = Request::kHeld;
+    }
+    resolve_claims(s);
+    resolve_chains(s);
+    movers.clear();
+    for (std::int32_t i = 0; i < n; ++i) {
+      if (s.want[i] == kNoCell) continue;
+      if (s.req[i] == Request::kMoves) {
+        movers.push_back(i);
+        s.robots[i].wait = 0;
+      } else {
+        ++s.stats.contention_events;
+        ++s.robots[i].wait;
+      }
+    }
+    for (std::int32_t i = 0; i < n; ++i) {
+      if (s.want[i] != kNoCell && s.req[i] != Request::kMoves) react(s, i);
+    }
+    for (std::int32_t i : movers) s.occ[s.robots[i].cell] = kNone;
+    for (std::int32_t i : movers) {
+      Robot& r = s.robots[i];
+      const Cell from = r.cell;
+      r.cell = r.route[++r.pos];
+      s.occ[r.cell] = i;
+      on_moved(s, i, from);
+    }
+    s.stats.moves += static_cast<std::int64_t>(movers.size());
+    for (std::int32_t i = 0; i < n; ++i) {
+      Robot& r = s.robots[i];
+      if (r.phase != Phase::kMoving) continue;
+      r.path.push_back(r.cell);
+      if (static_cast<std::size_t>(r.pos) + 1 == r.route.size()) {
+        arrive(s, i);
+        if (r.phase == Phase::kGone) vanishing.push_back(i);
+      }
+    }
+    watchdog.observe(s, !movers.empty());
+  }
+  s.stats.steps = s.t;
+  out.finish.assign(n, -1);
+  out.solution.paths.resize(n);
+  for (std::int32_t i = 0; i < n; ++i) {
+    Robot& r = s.robots[i];
+    if (r.phase != Phase::kMoving) out.finish[i] = static_cast<std::int64_t>(r.path.size()) - 1;
+    out.solution.paths[i] = std::move(r.path);
+  }
+  out.stats = s.stats;
+  if (s.finished == n) out.status = PlanStatus::kSolved;
+  return out;
+}
+
+}  // namespace tracs

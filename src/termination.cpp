@@ -1,0 +1,30 @@
+#include "tracs/termination.hpp"
+
+namespace tracs {
+
+std::string_view to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kTimeLimit: return "time_limit";
+    case PlanStatus::kStepLimit: return "step_limit";
+    case PlanStatus::kNoProgress: return "no_progress";
+    case PlanStatus::kNoRoute: return "no_route";
+  }
+  return "unknown";
+}
+
+Termination::Termination(double time_limit_s, std::int64_t max_steps, Clock::time_point start)
+    : max_steps_(max_steps) {
+  if (time_limit_s > 0) {
+    deadline_ = start + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(time_limit_s));
+  }
+}
+
+std::optional<PlanStatus> Termination::check(std::int64_t step) const {
+  if (max_steps_ > 0 && step >= max_steps_) return PlanStatus::kStepLimit;
+  if (deadline_ && Clock::now() >= *deadline_) return PlanStatus::kTimeLimit;
+  return std::nullopt;
+}
+
+}  // namespace tracs
