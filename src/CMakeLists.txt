@@ -4,6 +4,7 @@ add_library(tracs
   atomic_file.cpp
   cell_search.cpp
   edge_scheduler.cpp
+  goal_avoidance.cpp
   graph_builder.cpp
   grid.cpp
   grid_connectivity.cpp
@@ -15,6 +16,7 @@ add_library(tracs
   routing_graph.cpp
   scen_io.cpp
   scheduler_admission.cpp
+  scheduler_demand.cpp
   scheduler_recovery.cpp
   scheduler_resolve.cpp
   scheduler_watchdog.cpp

@@ -10,12 +10,13 @@ CellSearch::CellSearch(const RoutingGraph& graph)
     : graph_(&graph),
       width_(graph.grid().width()),
       cost_(graph.grid().size(), 0),
+      steps_(graph.grid().size(), 0),
       parent_(graph.grid().size(), kNoCell),
       seen_(graph.grid().size(), 0),
       closed_(graph.grid().size(), 0) {}
 
-bool CellSearch::find(Cell from, Cell to, std::span<const std::int32_t> penalty,
-                      std::vector<Cell>& out, std::size_t max_expansions) {
+bool CellSearch::find(Cell from, Cell to, const SearchCosts& costs, std::vector<Cell>& out,
+                      std::size_t max_expansions) {
   out.clear();
   expansions_ = 0;
   const Grid& grid = graph_->grid();
@@ -35,6 +36,7 @@ bool CellSearch::find(Cell from, Cell to, std::span<const std::int32_t> penalty,
   heap_.clear();
   seen_[from] = stamp_;
   cost_[from] = 0;
+  steps_[from] = 0;
   parent_[from] = kNoCell;
   heap_.push_back(key(h(from), from));
   const auto cmp = std::greater<std::uint64_t>();
@@ -51,11 +53,15 @@ bool CellSearch::find(Cell from, Cell to, std::span<const std::int32_t> penalty,
       if (!(moves & m)) continue;
       const Cell n = grid.step(c, m);
       if (n == kNoCell || closed_[n] == stamp_) continue;
-      const std::int32_t extra = penalty.empty() ? 0 : penalty[n];
+      std::int32_t extra = costs.penalty.empty() ? 0 : costs.penalty[n] * costs.penalty_scale;
+      if (!costs.park_time.empty() && costs.park_time[n] <= costs.t0 + steps_[c] + 1) {
+        extra += costs.park_penalty;
+      }
       const std::int32_t g = cost_[c] + 1 + extra;
       if (seen_[n] == stamp_ && cost_[n] <= g) continue;
       seen_[n] = stamp_;
       cost_[n] = g;
+      steps_[n] = steps_[c] + 1;
       parent_[n] = c;
       heap_.push_back(key(g + h(n), n));
       std::push_heap(heap_.begin(), heap_.end(), cmp);

@@ -21,7 +21,9 @@ State::State(const RoutingGraph& g, const SchedulerOptions& o)
   occ.assign(cells, kNone);
   claim.assign(cells, kNone);
   claim_step.assign(cells, -1);
+  freed_step.assign(cells, -1);
   penalty.assign(cells, 0);
+  demand.assign(cells, 0);
   decision.assign(cells, 0);
   for (Cell c = 0; c < static_cast<Cell>(cells); ++c) {
     int out = 0;
@@ -66,6 +68,11 @@ bool route_ok(const RoutingGraph& g, const std::vector<Cell>& route, Cell start,
 
 void arrive(State& s, std::int32_t i) {
   Robot& r = s.robots[i];
+  r.counted = false;  // nothing remains of its route
+  if (s.opt.variant == Variant::kStay && s.demand[r.cell] > 0 && r.holds < s.opt.max_holds &&
+      hold_loop(s, i)) {
+    return;  // others still have to cross this goal: keep moving, come back later
+  }
   count_out(s, i);
   ++s.finished;
   r.wait = 0;
@@ -88,6 +95,7 @@ void react(State& s, std::int32_t i) {
     if (s.req[i] == Request::kStays) yield_for(s, o, i);
     return;
   }
+  if (s.req[i] != Request::kStays) return;
   const bool facing = s.want[o] == r.cell;
   if (facing && r.wait >= s.opt.unstick_wait && (i > o || other.reroutes >= s.opt.max_reroutes)) {
     if (!step_aside(s, i, s.want[i])) step_aside(s, o, r.cell);
@@ -120,6 +128,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
   s.want.assign(n, kNoCell);
   s.req.assign(n, Request::kNone);
   s.stack_at.assign(n, 0);
+  s.next_claimant.assign(n, kNone);
   for (std::int32_t i = 0; i < n; ++i) {
     Robot& r = s.robots[i];
     r.cell = inst.starts[i];
@@ -130,7 +139,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
     s.occ[r.cell] = i;
     r.route = std::move(routes[i]);
     if (!route_ok(*graph_, r.route, r.cell, r.goal) &&
-        !s.search.find(r.cell, r.goal, {}, r.route)) {
+        !s.search.find(r.cell, r.goal, SearchCosts{}, r.route)) {
       out.status = PlanStatus::kNoRoute;
       const Point a = s.grid.point(r.cell);
       const Point b = s.grid.point(r.goal);
@@ -142,8 +151,12 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
     r.path.push_back(r.cell);
   }
   for (std::int32_t i = 0; i < n; ++i) {
+    if (s.robots[i].route.size() > 1) add_demand(s, i);
+  }
+  for (std::int32_t i = 0; i < n; ++i) {
     if (s.robots[i].route.size() == 1) {
       arrive(s, i);
+      if (s.robots[i].phase == Phase::kMoving) count_in(s, i);
     } else {
       count_in(s, i);
     }
@@ -183,17 +196,17 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
     for (std::int32_t i = 0; i < n; ++i) {
       if (s.req[i] == Request::kAsked && !admit(s, i)) s.req[i] = Request::kHeld;
     }
-    resolve_claims(s);
-    resolve_chains(s);
+    resolve_moves(s);
     movers.clear();
     for (std::int32_t i = 0; i < n; ++i) {
       if (s.want[i] == kNoCell) continue;
+      Robot& r = s.robots[i];
       if (s.req[i] == Request::kMoves) {
         movers.push_back(i);
-        s.robots[i].wait = 0;
+        r.wait = 0;
       } else {
         ++s.stats.contention_events;
-        ++s.robots[i].wait;
+        ++r.wait;
       }
     }
     for (std::int32_t i = 0; i < n; ++i) {
@@ -206,6 +219,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       r.cell = r.route[++r.pos];
       s.occ[r.cell] = i;
       on_moved(s, i, from);
+      advance_demand(s, i);
     }
     s.stats.moves += static_cast<std::int64_t>(movers.size());
     for (std::int32_t i = 0; i < n; ++i) {

@@ -2,6 +2,8 @@
 // take a parked robot away from its goal and back when another robot must cross it, and a step
 // aside for one of two robots that face each other.
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "scheduler_state.hpp"
@@ -10,8 +12,11 @@ namespace tracs::sched {
 
 void adopt_route(State& s, std::int32_t robot, std::vector<Cell>& route) {
   Robot& r = s.robots[robot];
+  const bool counted = r.counted;
+  drop_demand(s, robot);
   r.route.swap(route);
   r.pos = 0;
+  if (counted) add_demand(s, robot);
   if (r.seg >= 0) {  // the traversal key may change with the route
     r.seg_key = segment_key(s, robot, 0);
     if (s.seg_inside[r.seg] == 1) {
@@ -36,7 +41,12 @@ void try_detour(State& s, std::int32_t robot) {
   }
   if (blocked == kNoCell || blocked == r.detour_seen) return;
   r.detour_seen = blocked;
-  if (!s.search.find(r.cell, r.goal, s.penalty, s.buf)) return;
+  // Robots on a loop back to their goal can afford long ways round: evicting from a loop is
+  // how evictions would cascade.
+  SearchCosts costs;
+  costs.penalty = s.penalty;
+  costs.penalty_scale = r.counted ? 1 : s.opt.loop_penalty_scale;
+  if (!s.search.find(r.cell, r.goal, costs, s.buf)) return;
   if (std::find(s.buf.begin(), s.buf.end(), blocked) != s.buf.end()) return;  // no way around
   ++r.reroutes;
   ++s.stats.detours;
@@ -87,16 +97,27 @@ void yield_for(State& s, std::int32_t parked, std::int32_t blocker) {
     // The blocker ends deeper in this two-way segment: leave it the way the blocker came (the
     // blocker steps aside), then come back after it.
     const Cell out = way_out(s, b.cell, s.graph.segment_of(goal), goal);
-    if (out == kNoCell || !s.search.find(goal, b.cell, {}, s.buf)) return;
+    if (out == kNoCell || !s.search.find(goal, b.cell, SearchCosts{}, s.buf)) return;
     loop.assign(s.buf.begin(), s.buf.end());
     loop.push_back(out);
   }
   const std::int32_t saved = s.penalty[goal];
   s.penalty[goal] = 0;
-  const bool back = s.search.find(loop.back(), goal, s.penalty, s.buf);
+  // The way back avoids parked robots hard: evicting one from a loop is how a "hole" would
+  // chase around a ring of goals forever.
+  SearchCosts costs;
+  costs.penalty = s.penalty;
+  costs.penalty_scale = s.opt.loop_penalty_scale;
+  const bool back = s.search.find(loop.back(), goal, costs, s.buf);
   s.penalty[goal] = saved;
   if (!back) return;
   loop.insert(loop.end(), s.buf.begin() + 1, s.buf.end());
+  if (std::getenv("TRACS_DEBUG_YIELD")) {
+    const Point a = s.grid.point(goal);
+    std::fprintf(stderr, "t=%lld yield robot %d at (%d,%d) for robot %d (blocker goal %d,%d) loop %zu real %d holds %d\n",
+                 static_cast<long long>(s.t), parked, a.x, a.y, blocker, s.grid.point(b.goal).x,
+                 s.grid.point(b.goal).y, loop.size(), int(b.counted), p.holds);
+  }
   // Replay the parked steps into the path, then drive the loop.
   while (p.path.size() < static_cast<std::size_t>(s.t) + 1) p.path.push_back(goal);
   p.phase = Phase::kMoving;
@@ -108,6 +129,33 @@ void yield_for(State& s, std::int32_t parked, std::int32_t blocker) {
   p.route.swap(loop);
   p.pos = 0;
   count_in(s, parked);
+  if (s.opt.loops_count_as_demand) add_demand(s, parked);
+}
+
+bool hold_loop(State& s, std::int32_t robot) {
+  Robot& r = s.robots[robot];
+  const Cell goal = r.cell;
+  SearchCosts costs;
+  costs.penalty = s.penalty;
+  costs.penalty_scale = s.opt.loop_penalty_scale;
+  std::size_t best = 0;
+  for (Move m : kMoves) {
+    const Cell n = s.grid.step(goal, m);
+    if (n == kNoCell || !s.graph.allows(goal, n) || s.parked_at(n)) continue;
+    if (!s.search.find(n, goal, costs, s.buf)) continue;
+    if (best == 0 || s.buf.size() < best) {
+      best = s.buf.size();
+      s.buf2.assign(1, goal);
+      s.buf2.insert(s.buf2.end(), s.buf.begin(), s.buf.end());
+    }
+  }
+  if (best == 0) return false;
+  ++r.holds;
+  ++s.stats.holds;
+  r.route.swap(s.buf2);
+  r.pos = 0;
+  if (s.opt.loops_count_as_demand) add_demand(s, robot);
+  return true;
 }
 
 bool step_aside(State& s, std::int32_t robot, Cell avoid) {

@@ -1,67 +1,90 @@
-// One step's moves: each contested cell goes to the head of its queue (longest waiting, then
-// lowest id), then every winner moves iff its target is free or the target's occupant moves.
-// Each cell has at most one winner, so the "waits for" relation is a set of disjoint chains and
-// cycles: a chain moves iff its last robot moves; a cycle of 3+ robots rotates; a cycle of 2
-// would be a swap and stays.
+// One step's moves ("I move if my target is free or its occupant moves"). Every requesting
+// robot points at the occupant of its target cell; with one target each, these pointers form
+// chains that end in an empty cell or a robot that stays, and cycles.
+//  1. Cycles of three or more robots rotate: their cells are taken by their own members, so
+//     they win over any outside claimant (rotation is always progress). Cycles of two would be
+//     swaps and stay.
+//  2. From every empty target cell, and every cell vacated by a robot that moves, the cell goes
+//     to the head of its queue of claimants: the longest-waiting robot, then the lowest id.
+//     That robot moves and its own cell is vacated in turn.
+// Each robot is handled a bounded number of times: O(N) per step, no allocation.
 #include "scheduler_state.hpp"
 
 namespace tracs::sched {
 
-void resolve_claims(State& s) {
-  const auto n = static_cast<std::int32_t>(s.robots.size());
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (s.req[i] != Request::kAsked) continue;
-    const Cell c = s.want[i];
-    if (s.claim_step[c] != s.t) {
-      s.claim_step[c] = s.t;
-      s.claim[c] = i;
-      continue;
-    }
-    const std::int32_t j = s.claim[c];
-    if (s.robots[i].wait > s.robots[j].wait) {  // ids rise with i, so ties keep the lower id
-      s.req[j] = Request::kLost;
-      s.claim[c] = i;
-    } else {
-      s.req[i] = Request::kLost;
-    }
-  }
+namespace {
+
+bool before(const State& s, std::int32_t a, std::int32_t b) {
+  const std::int32_t wa = s.robots[a].wait;
+  const std::int32_t wb = s.robots[b].wait;
+  return wa != wb ? wa > wb : a < b;
 }
 
-void resolve_chains(State& s) {
+void rotate_cycles(State& s) {
   const auto n = static_cast<std::int32_t>(s.robots.size());
   for (std::int32_t i = 0; i < n; ++i) {
     if (s.req[i] != Request::kAsked) continue;
     s.stack.clear();
     std::int32_t cur = i;
-    Request outcome = Request::kStays;
-    for (;;) {
-      const Request rq = s.req[cur];
-      if (rq == Request::kMoves || rq == Request::kStays) {
-        outcome = rq;
-        break;
-      }
-      if (rq == Request::kOnStack) {  // a cycle closes at cur
-        const std::int32_t at = s.stack_at[cur];
-        const auto len = static_cast<std::int32_t>(s.stack.size()) - at;
-        outcome = len >= 3 ? Request::kMoves : Request::kStays;
-        break;
-      }
-      if (rq != Request::kAsked) {  // no request, held or lost: it stays where it is
-        outcome = Request::kStays;
-        break;
-      }
+    while (cur >= 0 && s.req[cur] == Request::kAsked) {
       s.req[cur] = Request::kOnStack;
       s.stack_at[cur] = static_cast<std::int32_t>(s.stack.size());
       s.stack.push_back(cur);
-      const std::int32_t occupant = s.occ[s.want[cur]];
-      if (occupant < 0) {
-        outcome = Request::kMoves;
-        break;
-      }
-      cur = occupant;
+      cur = s.occ[s.want[cur]];
     }
-    // Everything on the stack is one chain (possibly ending in the cycle): one outcome.
-    for (std::int32_t r : s.stack) s.req[r] = outcome;
+    std::size_t cycle_from = s.stack.size();
+    if (cur >= 0 && s.req[cur] == Request::kOnStack && s.stack_at[cur] < static_cast<std::int32_t>(s.stack.size()) &&
+        s.stack[s.stack_at[cur]] == cur) {
+      const auto at = static_cast<std::size_t>(s.stack_at[cur]);
+      if (s.stack.size() - at >= 3) cycle_from = at;
+    }
+    for (std::size_t k = 0; k < s.stack.size(); ++k) {
+      s.req[s.stack[k]] = k >= cycle_from ? Request::kMoves : Request::kVisited;
+    }
+  }
+}
+
+}  // namespace
+
+void resolve_moves(State& s) {
+  const auto n = static_cast<std::int32_t>(s.robots.size());
+  rotate_cycles(s);
+  // Claimant lists per target cell (robots not already rotating).
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.req[i] != Request::kVisited) continue;
+    s.req[i] = Request::kAsked;
+    const Cell c = s.want[i];
+    if (s.claim_step[c] != s.t) {
+      s.claim_step[c] = s.t;
+      s.claim[c] = kNone;
+    }
+    s.next_claimant[i] = s.claim[c];
+    s.claim[c] = i;
+  }
+  s.free_cells.clear();
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.req[i] == Request::kAsked && s.occ[s.want[i]] < 0 && s.freed_step[s.want[i]] != s.t) {
+      s.freed_step[s.want[i]] = s.t;
+      s.free_cells.push_back(s.want[i]);
+    }
+  }
+  for (std::size_t q = 0; q < s.free_cells.size(); ++q) {
+    const Cell c = s.free_cells[q];
+    if (s.claim_step[c] != s.t) continue;
+    std::int32_t best = kNone;
+    for (std::int32_t r = s.claim[c]; r >= 0; r = s.next_claimant[r]) {
+      if (s.req[r] == Request::kAsked && (best < 0 || before(s, r, best))) best = r;
+    }
+    if (best < 0) continue;
+    s.req[best] = Request::kMoves;
+    const Cell vacated = s.robots[best].cell;
+    if (s.freed_step[vacated] != s.t) {
+      s.freed_step[vacated] = s.t;
+      s.free_cells.push_back(vacated);
+    }
+  }
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.req[i] == Request::kAsked) s.req[i] = Request::kStays;
   }
 }
 

@@ -28,11 +28,13 @@ struct Robot {
   std::int32_t seg = kNone;   // two-way segment whose lock counts this robot
   std::int32_t seg_key = 0;   // its traversal key there
   Cell detour_seen = kNoCell; // parked cell the last detour search already considered
+  bool counted = false;       // its remaining route counts in State::demand
+  std::int32_t holds = 0;     // loops driven instead of parking on a goal still in demand
   std::vector<Cell> path;     // executed cells, path[t] at step t
 };
 
 // Outcome of one robot's request in the current step.
-enum class Request : std::uint8_t { kNone, kHeld, kLost, kAsked, kMoves, kStays, kOnStack };
+enum class Request : std::uint8_t { kNone, kHeld, kAsked, kOnStack, kVisited, kMoves, kStays };
 
 struct State {
   State(const RoutingGraph& g, const SchedulerOptions& o);
@@ -43,8 +45,10 @@ struct State {
   std::int64_t t = 0;
   std::vector<Robot> robots;
   std::vector<std::int32_t> occ;         // robot on each cell at step t, kNone if empty
-  std::vector<std::int32_t> claim;       // robot that won the cell for t+1
+  std::vector<std::int32_t> claim;       // first claimant of the cell for t+1 (a list)
   std::vector<std::int64_t> claim_step;  // step for which `claim` is valid
+  std::vector<std::int64_t> freed_step;  // step at which the cell is known free for t+1
+  std::vector<Cell> free_cells;
   std::vector<std::int32_t> edge_load;   // moving robots inside each edge
   std::vector<std::int32_t> edge_cap;    // C(e)
   std::vector<std::int64_t> edge_entry;  // H(e): last step a robot entered e
@@ -54,11 +58,13 @@ struct State {
   std::vector<std::int32_t> seg_ask_key;   // and its key
   std::vector<std::uint8_t> seg_lane;    // segment is a lane (no cell has 3+ segment links)
   std::vector<std::int32_t> penalty;     // per cell: park_penalty under parked robots
+  std::vector<std::int32_t> demand;      // per cell: robots whose remaining route crosses it
   std::vector<std::uint8_t> decision;    // per cell: more than one allowed move out
   // Per-step scratch, per robot.
   std::vector<Cell> want;
   std::vector<Request> req;
   std::vector<std::int32_t> stack_at;
+  std::vector<std::int32_t> next_claimant;
   std::vector<std::int32_t> stack;
   std::vector<Cell> buf;
   std::vector<Cell> buf2;
@@ -80,14 +86,19 @@ void count_in(State& s, std::int32_t robot);   // edge load + segment lock for r
 void count_out(State& s, std::int32_t robot);  // the reverse
 void on_moved(State& s, std::int32_t robot, Cell from);
 
-// Resolution (scheduler_resolve.cpp): cell queues, then dependency chains.
-void resolve_claims(State& s);
-void resolve_chains(State& s);
+// Resolution (scheduler_resolve.cpp): rotating cycles, then cell queues from free cells.
+void resolve_moves(State& s);
 
 // Recovery (scheduler_recovery.cpp): detours, yields of parked robots, step-asides.
 void try_detour(State& s, std::int32_t robot);
 void yield_for(State& s, std::int32_t parked, std::int32_t blocker);
 bool step_aside(State& s, std::int32_t robot, Cell avoid);
 void adopt_route(State& s, std::int32_t robot, std::vector<Cell>& route);
+bool hold_loop(State& s, std::int32_t robot);
+
+// Demand (scheduler_demand.cpp): which cells robots on their way to their goals will cross.
+void add_demand(State& s, std::int32_t robot);
+void drop_demand(State& s, std::int32_t robot);
+void advance_demand(State& s, std::int32_t robot);
 
 }  // namespace tracs::sched

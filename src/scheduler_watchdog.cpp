@@ -63,6 +63,34 @@ std::string describe_unfinished(const State& s, int limit) {
     }
   }
   if (total > listed) out += fmt::format("; and {} more", total - listed);
+  // The chain behind the longest wait: who waits for whom, and where it ends.
+  std::int32_t worst = -1;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const Robot& r = s.robots[i];
+    if (r.phase == Phase::kMoving && (worst < 0 || r.wait > s.robots[worst].wait)) {
+      worst = static_cast<std::int32_t>(i);
+    }
+  }
+  if (worst >= 0 && s.robots[worst].wait > 0) {
+    out += "; longest wait chain:";
+    std::int32_t cur = worst;
+    for (int hop = 0; hop < 12 && cur >= 0; ++hop) {
+      const Robot& r = s.robots[cur];
+      out += fmt::format(" robot {} at {}", cur, at(r.cell));
+      if (r.phase != Phase::kMoving) {
+        out += " (parked)";
+        break;
+      }
+      if (static_cast<std::size_t>(r.pos) + 1 >= r.route.size()) break;
+      const Cell next = r.route[r.pos + 1];
+      out += fmt::format(" -> {}", at(next));
+      cur = s.occ[next];
+      if (cur == worst) {
+        out += " (cycle)";
+        break;
+      }
+    }
+  }
   return out;
 }
 

@@ -86,7 +86,7 @@ inline void make_strongly_connected(const Grid& g, std::vector<std::uint8_t>& m,
 inline std::vector<std::vector<Cell>> shortest_routes(const RoutingGraph& g, const Instance& inst) {
   CellSearch search(g);
   std::vector<std::vector<Cell>> routes(inst.size());
-  for (std::size_t i = 0; i < inst.size(); ++i) search.find(inst.starts[i], inst.goals[i], {}, routes[i]);
+  for (std::size_t i = 0; i < inst.size(); ++i) search.find(inst.starts[i], inst.goals[i], SearchCosts{}, routes[i]);
   return routes;
 }
 

@@ -12,6 +12,17 @@
 
 namespace tracs {
 
+// Extra costs of entering a cell: a fixed penalty per cell, and a timed one for cells where a
+// robot will be parked (its goal) from park_time[c] on, counted when the search reaches c at
+// or after that step (t0 + moves so far).
+struct SearchCosts {
+  std::span<const std::int32_t> penalty;    // empty: none
+  std::span<const std::int32_t> park_time;  // empty: none
+  std::int32_t park_penalty = 0;
+  std::int32_t t0 = 0;
+  std::int32_t penalty_scale = 1;           // multiplies `penalty`
+};
+
 class CellSearch {
  public:
   explicit CellSearch(const RoutingGraph& graph);
@@ -21,6 +32,10 @@ class CellSearch {
   // ties broken by cell id, so results are deterministic. Returns false (out emptied) when `to`
   // is unreachable or more than `max_expansions` cells (0: no bound) were expanded.
   bool find(Cell from, Cell to, std::span<const std::int32_t> penalty, std::vector<Cell>& out,
+            std::size_t max_expansions = 0) {
+    return find(from, to, SearchCosts{penalty, {}, 0, 0}, out, max_expansions);
+  }
+  bool find(Cell from, Cell to, const SearchCosts& costs, std::vector<Cell>& out,
             std::size_t max_expansions = 0);
 
   std::size_t last_expansions() const { return expansions_; }
@@ -29,6 +44,7 @@ class CellSearch {
   const RoutingGraph* graph_;
   int width_;
   std::vector<std::int32_t> cost_;
+  std::vector<std::int32_t> steps_;  // moves along the best path, for timed costs
   std::vector<Cell> parent_;
   std::vector<std::uint32_t> seen_;
   std::vector<std::uint32_t> closed_;

@@ -37,8 +37,11 @@ struct SchedulerOptions {
   int waiver_wait = 6;   // a robot held this long by capacity/headway/junction ignores them
   bool detours = true;   // re-route around parked robots ahead when cheaper than evicting
   int lookahead = 12;    // cells of the route scanned for parked robots at decision points
-  int park_penalty = 16; // extra cost of crossing a parked robot's cell in detour searches
+  int park_penalty = 32; // extra cost of crossing a parked robot's cell in detour searches
+  int loop_penalty_scale = 64; // ... times this for the way back of a parked robot's loop
   int max_reroutes = 16; // detours + step-asides per robot
+  bool loops_count_as_demand = true;  // robots looping back to their goal count in the demand
+  int max_holds = 4;     // loops a robot drives instead of parking on a goal still in demand
   int unstick_wait = 2;  // steps two facing robots wait before one steps aside
   int stall_steps = 0;   // watchdog: steps without any move (0: automatic)
   int livelock_steps = 0;// watchdog: steps without a new finished robot (0: automatic)
@@ -49,6 +52,7 @@ struct ScheduleStats {
   std::int64_t moves = 0;              // cells entered, over all robots
   std::int64_t contention_events = 0;  // (robot, step) held while it had a next move
   std::int64_t yields = 0;             // parked robots that left their goal to make way
+  std::int64_t holds = 0;              // loops driven instead of parking on a goal in demand
   std::int64_t detours = 0;            // routes replaced to avoid parked robots
   std::int64_t step_asides = 0;        // robots that stepped aside for a facing robot
   std::int64_t waivers = 0;            // admissions that ignored capacity/headway/junction
