@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add_graph_command(app, run);
   add_generate_commands(app, run);
   add_validate_command(app, run);
+  add_plan_command(app, run);
   add_bench_commands(app, run);
   try {
     app.parse(argc, argv);

@@ -19,10 +19,13 @@ add_library(tracs
   local_access.cpp
   map_io.cpp
   path_quality.cpp
+  plan_metrics.cpp
+  planner.cpp
   routing_graph.cpp
   scen_io.cpp
   scheduler_admission.cpp
   scheduler_demand.cpp
+  scheduler_gate.cpp
   scheduler_recovery.cpp
   scheduler_resolve.cpp
   scheduler_watchdog.cpp

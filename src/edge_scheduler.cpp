@@ -161,6 +161,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       count_in(s, i);
     }
   }
+  if (options_.variant == Variant::kStay && options_.parking_order) build_gates(s);
   Watchdog watchdog(s);
   std::vector<std::int32_t> vanishing;
   std::vector<std::int32_t> movers;
@@ -187,8 +188,9 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
         s.req[i] = Request::kNone;
         continue;
       }
-      if (options_.detours && options_.variant == Variant::kStay && s.decision[r.cell]) {
-        try_detour(s, i);
+      if (options_.variant == Variant::kStay && s.decision[r.cell]) {
+        if (options_.parking_order) apply_gate(s, i);
+        if (options_.detours) try_detour(s, i);
       }
       s.want[i] = r.route[r.pos + 1];
       s.req[i] = Request::kAsked;

@@ -1,5 +1,6 @@
 #include "tracs/goal_avoidance.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "tracs/cell_search.hpp"
@@ -48,25 +49,40 @@ GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& in
   report.late_crossings_before = count_late(routes, inst, park_time);
   CellSearch search(graph);
   std::vector<Cell> tail;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    std::vector<Cell>& route = routes[i];
-    const std::int32_t k = first_late(route, 1, park_time, inst.goals[i]);
-    if (k < 0) continue;
-    // Re-plan from the last cell before the crossing where the robot has a choice.
-    std::int32_t a = k - 1;
-    while (a > 0) {
-      int out = 0;
-      for (Move m : kMoves) out += (graph.moves(route[a]) & m) != 0;
-      if (out > 1) break;
-      --a;
+  for (int pass = 0; pass < options.passes; ++pass) {
+    bool changed = false;
+    for (std::size_t i = 0; i < inst.size(); ++i) {
+      std::vector<Cell>& route = routes[i];
+      std::size_t from = 1;
+      for (int repair = 0; repair < options.repairs_per_route; ++repair) {
+        const std::int32_t k = first_late(route, from, park_time, inst.goals[i]);
+        if (k < 0) break;
+        // Re-plan from the last cell before the crossing where the robot has a choice.
+        std::int32_t a = k - 1;
+        while (a > 0) {
+          int out = 0;
+          for (Move m : kMoves) out += (graph.moves(route[a]) & m) != 0;
+          if (out > 1) break;
+          --a;
+        }
+        const SearchCosts costs{{}, park_time, options.park_penalty, a};
+        from = static_cast<std::size_t>(k) + 1;
+        if (!search.find(route[a], inst.goals[i], costs, tail)) continue;
+        if (std::equal(tail.begin(), tail.end(), route.begin() + a, route.end())) continue;
+        route.resize(a);
+        route.insert(route.end(), tail.begin(), tail.end());
+        park_time[inst.goals[i]] = std::max<std::int32_t>(
+            0, static_cast<std::int32_t>(route.size()) - 1 - options.slack);
+        ++report.rerouted;
+        changed = true;
+        from = static_cast<std::size_t>(a) + 1;
+        // The new tail avoided what it could: look past the next crossing it kept.
+        const std::int32_t kept = first_late(route, from, park_time, inst.goals[i]);
+        if (kept < 0) break;
+        from = static_cast<std::size_t>(kept) + 1;
+      }
     }
-    const SearchCosts costs{{}, park_time, options.park_penalty, a};
-    if (!search.find(route[a], inst.goals[i], costs, tail)) continue;
-    route.resize(a);
-    route.insert(route.end(), tail.begin(), tail.end());
-    park_time[inst.goals[i]] =
-        std::max<std::int32_t>(0, static_cast<std::int32_t>(route.size()) - 1 - options.slack);
-    ++report.rerouted;
+    if (!changed) break;
   }
   report.late_crossings_after = count_late(routes, inst, park_time);
   return report;

@@ -12,7 +12,8 @@
 namespace tracs::sched {
 
 inline constexpr std::int32_t kNone = -1;
-inline constexpr std::int32_t kMixedKey = INT32_MIN;  // segment held by robots of several keys
+inline constexpr std::int32_t kMixedKey = INT32_MIN;
+inline constexpr std::int32_t kJunctionGoal = -2;  // goal_depth of a goal on a junction  // segment held by robots of several keys
 
 enum class Phase : std::uint8_t { kMoving, kParked, kGone };
 
@@ -30,6 +31,7 @@ struct Robot {
   Cell detour_seen = kNoCell; // parked cell the last detour search already considered
   bool counted = false;       // its remaining route counts in State::demand
   std::int32_t holds = 0;     // loops driven instead of parking on a goal still in demand
+  std::int32_t gate_loops = 0;  // loops driven while deeper goals in its aisle were pending
   std::vector<Cell> path;     // executed cells, path[t] at step t
 };
 
@@ -59,6 +61,9 @@ struct State {
   std::vector<std::uint8_t> seg_lane;    // segment is a lane (no cell has 3+ segment links)
   std::vector<std::int32_t> penalty;     // per cell: park_penalty under parked robots
   std::vector<std::int32_t> demand;      // per cell: robots whose remaining route crosses it
+  std::vector<std::int32_t> gate_begin;  // per edge: robots with goals inside it (CSR)
+  std::vector<std::int32_t> gate_robots;
+  std::vector<std::int32_t> goal_depth;  // per robot: index of its goal in its one-way edge
   std::vector<std::uint8_t> decision;    // per cell: more than one allowed move out
   // Per-step scratch, per robot.
   std::vector<Cell> want;
@@ -95,6 +100,10 @@ void yield_for(State& s, std::int32_t parked, std::int32_t blocker);
 bool step_aside(State& s, std::int32_t robot, Cell avoid);
 void adopt_route(State& s, std::int32_t robot, std::vector<Cell>& route);
 bool hold_loop(State& s, std::int32_t robot);
+
+// Parking order (scheduler_gate.cpp): deepest goal in a one-way edge parks first.
+void build_gates(State& s);
+void apply_gate(State& s, std::int32_t robot);
 
 // Demand (scheduler_demand.cpp): which cells robots on their way to their goals will cross.
 void add_demand(State& s, std::int32_t robot);

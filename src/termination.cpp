@@ -9,6 +9,7 @@ std::string_view to_string(PlanStatus s) {
     case PlanStatus::kStepLimit: return "step_limit";
     case PlanStatus::kNoProgress: return "no_progress";
     case PlanStatus::kNoRoute: return "no_route";
+    case PlanStatus::kInvalidPlan: return "invalid_plan";
   }
   return "unknown";
 }

@@ -40,8 +40,10 @@ struct SchedulerOptions {
   int park_penalty = 32; // extra cost of crossing a parked robot's cell in detour searches
   int loop_penalty_scale = 64; // ... times this for the way back of a parked robot's loop
   int max_reroutes = 16; // detours + step-asides per robot
-  bool loops_count_as_demand = true;  // robots looping back to their goal count in the demand
-  int max_holds = 4;     // loops a robot drives instead of parking on a goal still in demand
+  bool loops_count_as_demand = false;  // robots looping back to their goal count in demand
+  int max_holds = 0;     // loops a robot drives instead of parking on a goal still in demand
+  bool parking_order = true;  // deepest goal in a one-way aisle parks first (stay)
+  int max_gate_loops = 24;    // loops a robot drives waiting for that order
   int unstick_wait = 2;  // steps two facing robots wait before one steps aside
   int stall_steps = 0;   // watchdog: steps without any move (0: automatic)
   int livelock_steps = 0;// watchdog: steps without a new finished robot (0: automatic)
@@ -53,6 +55,7 @@ struct ScheduleStats {
   std::int64_t contention_events = 0;  // (robot, step) held while it had a next move
   std::int64_t yields = 0;             // parked robots that left their goal to make way
   std::int64_t holds = 0;              // loops driven instead of parking on a goal in demand
+  std::int64_t gate_loops = 0;         // loops driven to let deeper goals in an aisle park first
   std::int64_t detours = 0;            // routes replaced to avoid parked robots
   std::int64_t step_asides = 0;        // robots that stepped aside for a facing robot
   std::int64_t waivers = 0;            // admissions that ignored capacity/headway/junction

@@ -18,6 +18,8 @@ namespace tracs {
 struct GoalAvoidOptions {
   std::int32_t park_penalty = 16;  // extra cost of crossing a parked robot's goal
   std::int32_t slack = 4;          // robots are expected to park this many steps early
+  int repairs_per_route = 4;       // re-plans per route and pass
+  int passes = 2;                  // passes over all robots (arrival estimates change)
 };
 
 struct GoalAvoidReport {

@@ -11,6 +11,7 @@ enum class PlanStatus {
   kStepLimit,   // the step limit passed first
   kNoProgress,  // the watchdog saw no progress for its bound (deadlock or livelock)
   kNoRoute,     // some robot has no route along the allowed moves
+  kInvalidPlan, // internal error: the independent validator rejected the plan
 };
 
 std::string_view to_string(PlanStatus s);

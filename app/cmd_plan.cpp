@@ -1,0 +1,124 @@
+// `tracs plan`: route and schedule a fleet (paper sec. II) and write the plan. Exit 0 solved,
+// 1 not solved within the limits, 2 bad input.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli_common.hpp"
+#include "tracs/atomic_file.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/input_error.hpp"
+#include "tracs/instance.hpp"
+#include "tracs/map_io.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/scen_io.hpp"
+#include "tracs/solution_io.hpp"
+
+namespace tracs::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::string map;
+  std::string scen;
+  std::size_t n = 0;
+  std::size_t random = 0;
+  std::uint64_t seed = 1;
+  std::string at_goal = "stay";
+  PlanOptions options;
+  std::string text_out;
+  std::string json_out;
+};
+
+int run_plan(PlanArgs& args) {
+  const Grid grid = read_map(args.map);
+  Instance inst;
+  if (!args.scen.empty()) {
+    if (args.n == 0) throw InputError(args.scen, 0, "-N/--agents is required with --scen");
+    inst = make_instance(grid, read_scen(args.scen), args.n);
+  } else if (args.random > 0) {
+    try {
+      inst = random_instance(grid, args.random, args.seed);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(args.map, 0, e.what());
+    }
+  } else {
+    std::cerr << "error: give --scen FILE -N n, or --random n\n";
+    return kExitBadInput;
+  }
+  args.options.variant = *parse_variant(args.at_goal);
+  const BuiltGraph built = build_routing_graph(grid);
+  const PlanResult res = solve(built, inst, args.options);
+  const PlanMetrics& m = res.metrics;
+  const bool solved = res.status == PlanStatus::kSolved;
+  std::cout << fmt::format(
+      "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
+      "planning_ms={:.1f} graph_ms={:.1f}\n",
+      solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(),
+      m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms);
+  if (!solved) std::cerr << res.message << '\n';
+  SolutionMeta meta;
+  meta.map_file = std::filesystem::path(args.map).filename().string();
+  meta.solver = "tracs";
+  meta.solved = solved;
+  meta.comp_time_ms = m.planning_ms;
+  meta.metrics = metrics_to_json(m);
+  meta.params = options_to_json(args.options);
+  meta.params["status"] = std::string(to_string(res.status));
+  if (!args.text_out.empty()) {
+    if (args.options.variant != Variant::kStay) {
+      std::cerr << "warning: -o writes the text format of stay plans only; use --json for vanish\n";
+    } else {
+      write_file_atomic(args.text_out, [&](std::ostream& out) {
+        write_solution_text(out, grid, inst, res.solution, meta);
+      });
+    }
+  }
+  if (!args.json_out.empty()) {
+    write_file_atomic(args.json_out, [&](std::ostream& out) {
+      write_solution_json(out, grid, inst, res.solution, meta);
+    });
+  }
+  return solved ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan collision-free routes for a fleet (TRACS)");
+  cmd->add_option("--map", args->map, "MovingAI .map file")->required();
+  auto* scen = cmd->add_option("--scen", args->scen, "MovingAI .scen file (first N rows)");
+  cmd->add_option("-N,--agents", args->n, "number of robots taken from the scen")
+      ->check(CLI::PositiveNumber);
+  auto* rnd = cmd->add_option("--random", args->random, "n robots with random distinct starts/goals")
+                  ->check(CLI::PositiveNumber);
+  scen->excludes(rnd);
+  cmd->add_option("--seed", args->seed, "seed of --random")->capture_default_str();
+  cmd->add_option("--at-goal", args->at_goal, "stay (occupy the goal) or vanish (leave the floor)")
+      ->check(CLI::IsMember({"stay", "vanish"}))
+      ->capture_default_str();
+  cmd->add_option("--rho", args->options.rho, "edge capacity ratio in (0,1]: C(e)=max(1,floor(rho*l(e)))")
+      ->check(CLI::Range(1e-9, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--headway", args->options.headway, "steps between two entries to one edge")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("-k", args->options.router.k, "entry/exit candidates per robot")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--threads", args->options.router.threads, "routing threads")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->options.time_limit_s, "seconds for routing + scheduling")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
+  cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
+  cmd->callback([args, &run] { run = [args] { return run_plan(*args); }; });
+}
+
+}  // namespace tracs::cli

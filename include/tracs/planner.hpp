@@ -1,0 +1,78 @@
+// The TRACS planner end to end (paper sec. II): routing graph -> hybrid spatial routing ->
+// (stay: goal-aware route refinement) -> edge-based traffic coordination, with the metrics of
+// SPEC §2. One entry point, `solve`, with every setting in PlanOptions.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tracs/edge_scheduler.hpp"
+#include "tracs/goal_avoidance.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/hybrid_router.hpp"
+#include "tracs/instance.hpp"
+#include "tracs/plan_status.hpp"
+#include "tracs/solution.hpp"
+
+namespace tracs {
+
+struct PlanOptions {
+  Variant variant = Variant::kStay;
+  double rho = 1.0;          // capacity ratio of C(e) = max(1, floor(rho * l(e)))
+  int headway = 0;           // Delta, steps between entries to one edge
+  RouterOptions router;      // k, radius, threads of the hybrid router
+  double time_limit_s = 60;  // wall clock for routing + scheduling (<= 0: none)
+  std::int64_t max_steps = 0;  // hard step limit (0: automatic, 64 x (width + height) + 1000)
+  bool avoid_goals = true;   // stay: refine routes away from goals parked before they pass
+  GoalAvoidOptions goal_avoid;
+  SchedulerOptions scheduler;  // the rest of the scheduler's settings (variant/rho/headway
+                               // are taken from above)
+  bool validate = true;      // run the independent validator on the result (not timed)
+};
+
+// Path quality of one distance bucket (SPEC §2): executed moves / BFS distance.
+struct QualityBucket {
+  std::string name;
+  std::size_t count = 0;
+  double mean = 0, median = 0, p5 = 0, p95 = 0;
+};
+
+struct PlanMetrics {
+  double success_rate = 0;        // robots finished / N
+  std::int64_t makespan = 0;      // largest finish step (finished robots)
+  std::int64_t flowtime = 0;      // sum of finish steps (sum of costs, stay semantics)
+  double planning_ms = 0;         // routing + scheduling wall time
+  double graph_ms = 0;            // routing-graph construction, reported beside it
+  double routing_ms = 0;          // of planning_ms: hybrid routing (+ refinement)
+  double scheduling_ms = 0;       // of planning_ms: the EdgeScheduler
+  std::int64_t cell_visits = 0;   // cells entered, over all robots
+  std::int64_t contention_events = 0;
+  std::int64_t lower_bound = 0;   // sum of BFS distances start -> goal
+  std::int64_t route_length = 0;  // sum of planned route moves before scheduling
+  std::array<QualityBucket, 4> path_quality;
+  ScheduleStats scheduler;        // yields, detours, holds, ...
+  GoalAvoidReport goal_avoid;
+  bool validated = false;         // the validator ran and found the plan valid
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kSolved;
+  std::string message;  // why not solved (robots, cells, step), empty when solved
+  Solution solution;
+  std::vector<std::int64_t> finish;  // per robot, -1 when unfinished
+  PlanMetrics metrics;
+};
+
+// Plans `inst` on a built graph (graph_ms taken from its report) or a bare RoutingGraph.
+PlanResult solve(const BuiltGraph& built, const Instance& inst, const PlanOptions& options);
+PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options);
+
+// {"success_rate":..,"makespan":..,..,"path_quality":{"0-20":{"count":..,"mean":..},..}}
+nlohmann::json metrics_to_json(const PlanMetrics& m);
+// The PlanOptions as recorded in outputs ("params").
+nlohmann::json options_to_json(const PlanOptions& o);
+
+}  // namespace tracs

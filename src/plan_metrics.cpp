@@ -1,0 +1,96 @@
+// SPEC §2 metrics of a plan, and their JSON form.
+#include <algorithm>
+
+#include "tracs/grid_search.hpp"
+#include "tracs/path_quality.hpp"
+#include "tracs/planner.hpp"
+
+namespace tracs {
+
+void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res) {
+  PlanMetrics& m = res.metrics;
+  const std::size_t n = inst.size();
+  std::size_t done = 0;
+  std::array<std::vector<double>, kPathQualityBuckets.size()> ratios;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t d = bfs_distances(grid, inst.starts[i])[inst.goals[i]];
+    if (d > 0) m.lower_bound += d;
+    const bool finished = i < res.finish.size() && res.finish[i] >= 0;
+    if (i >= res.solution.paths.size()) continue;
+    const auto& p = res.solution.paths[i];
+    std::int64_t moves = 0;
+    for (std::size_t t = 1; t < p.size(); ++t) moves += p[t] != p[t - 1];
+    m.cell_visits += moves;
+    if (!finished) continue;
+    ++done;
+    m.flowtime += res.finish[i];
+    m.makespan = std::max(m.makespan, res.finish[i]);
+    const int b = bucket_of(d);
+    if (b >= 0) ratios[b].push_back(static_cast<double>(moves) / d);
+  }
+  m.success_rate = n == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(n);
+  m.contention_events = m.scheduler.contention_events;
+  for (std::size_t b = 0; b < ratios.size(); ++b) {
+    auto& v = ratios[b];
+    std::sort(v.begin(), v.end());
+    QualityBucket& q = m.path_quality[b];
+    q.name = kPathQualityBuckets[b].name;
+    q.count = v.size();
+    if (v.empty()) continue;
+    double sum = 0;
+    for (double x : v) sum += x;
+    q.mean = sum / static_cast<double>(v.size());
+    q.median = percentile(v, 50);
+    q.p5 = percentile(v, 5);
+    q.p95 = percentile(v, 95);
+  }
+}
+
+nlohmann::json metrics_to_json(const PlanMetrics& m) {
+  nlohmann::json j;
+  j["success_rate"] = m.success_rate;
+  j["makespan"] = m.makespan;
+  j["flowtime"] = m.flowtime;
+  j["planning_ms"] = m.planning_ms;
+  j["graph_ms"] = m.graph_ms;
+  j["routing_ms"] = m.routing_ms;
+  j["scheduling_ms"] = m.scheduling_ms;
+  j["cell_visits"] = m.cell_visits;
+  j["contention_events"] = m.contention_events;
+  j["lower_bound"] = m.lower_bound;
+  j["flowtime_over_lower_bound"] =
+      m.lower_bound > 0 ? static_cast<double>(m.flowtime) / static_cast<double>(m.lower_bound) : 0.0;
+  j["route_length"] = m.route_length;
+  nlohmann::json pq = nlohmann::json::object();
+  for (const QualityBucket& q : m.path_quality) {
+    pq[q.name] = {{"count", q.count}, {"mean", q.mean}, {"median", q.median}, {"p5", q.p5},
+                  {"p95", q.p95}};
+  }
+  j["path_quality"] = pq;
+  j["scheduler"] = {{"steps", m.scheduler.steps},
+                    {"yields", m.scheduler.yields},
+                    {"holds", m.scheduler.holds},
+                    {"detours", m.scheduler.detours},
+                    {"step_asides", m.scheduler.step_asides},
+                    {"waivers", m.scheduler.waivers}};
+  j["goal_avoidance"] = {{"late_crossings_before", m.goal_avoid.late_crossings_before},
+                         {"late_crossings_after", m.goal_avoid.late_crossings_after},
+                         {"rerouted", m.goal_avoid.rerouted}};
+  j["validated"] = m.validated;
+  return j;
+}
+
+nlohmann::json options_to_json(const PlanOptions& o) {
+  return {{"at_goal", std::string(to_string(o.variant))},
+          {"rho", o.rho},
+          {"headway", o.headway},
+          {"k", o.router.k},
+          {"radius", o.router.radius},
+          {"threads", o.router.threads},
+          {"time_limit_s", o.time_limit_s},
+          {"max_steps", o.max_steps},
+          {"avoid_goals", o.avoid_goals},
+          {"waiver_wait", o.scheduler.waiver_wait}};
+}
+
+}  // namespace tracs
