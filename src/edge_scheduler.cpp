@@ -95,10 +95,13 @@ void react(State& s, std::int32_t i) {
     if (s.req[i] == Request::kStays) yield_for(s, o, i);
     return;
   }
-  if (s.req[i] != Request::kStays) return;
+  if (s.req[i] != Request::kStays && s.req[i] != Request::kHeld) return;
+  // Of two robots facing each other the higher id steps aside; the lower id only when the
+  // other cannot (no free side cell, no way round, or out of re-routes).
   const bool facing = s.want[o] == r.cell;
-  if (facing && r.wait >= s.opt.unstick_wait && (i > o || other.reroutes >= s.opt.max_reroutes)) {
-    if (!step_aside(s, i, s.want[i])) step_aside(s, o, r.cell);
+  if (!facing || r.wait < s.opt.unstick_wait) return;
+  if (i > o || s.stuck_aside[o] == s.t) {
+    if (!step_aside(s, i, o)) s.stuck_aside[i] = s.t;
   }
 }
 
@@ -129,6 +132,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
   s.req.assign(n, Request::kNone);
   s.stack_at.assign(n, 0);
   s.next_claimant.assign(n, kNone);
+  s.stuck_aside.assign(n, -1);
   for (std::int32_t i = 0; i < n; ++i) {
     Robot& r = s.robots[i];
     r.cell = inst.starts[i];
@@ -211,7 +215,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
         ++r.wait;
       }
     }
-    for (std::int32_t i = 0; i < n; ++i) {
+    for (std::int32_t i = n - 1; i >= 0; --i) {  // higher ids first: they step aside first
       if (s.want[i] != kNoCell && s.req[i] != Request::kMoves) react(s, i);
     }
     for (std::int32_t i : movers) s.occ[s.robots[i].cell] = kNone;

@@ -40,9 +40,9 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res) {
     double sum = 0;
     for (double x : v) sum += x;
     q.mean = sum / static_cast<double>(v.size());
-    q.median = percentile(v, 50);
-    q.p5 = percentile(v, 5);
-    q.p95 = percentile(v, 95);
+    q.median = percentile(v, 0.50);
+    q.p5 = percentile(v, 0.05);
+    q.p95 = percentile(v, 0.95);
   }
 }
 

@@ -158,23 +158,32 @@ bool hold_loop(State& s, std::int32_t robot) {
   return true;
 }
 
-bool step_aside(State& s, std::int32_t robot, Cell avoid) {
+bool step_aside(State& s, std::int32_t robot, std::int32_t other) {
   Robot& r = s.robots[robot];
+  const Robot& o = s.robots[other];
+  const Cell avoid = o.cell;
   if (r.reroutes >= s.opt.max_reroutes) return false;
-  Cell side = kNoCell;
-  for (Move m : kMoves) {
-    const Cell n = s.grid.step(r.cell, m);
-    if (n != kNoCell && n != avoid && s.graph.allows(r.cell, n) && s.occ[n] < 0) {
-      side = n;
-      break;
-    }
-  }
-  if (side == kNoCell) return false;
+  // A side cell the other robot is not about to drive through: there it can pass.
+  auto on_its_way = [&](Cell c) {
+    const std::size_t end = std::min<std::size_t>(o.route.size(), o.pos + 4);
+    return std::find(o.route.begin() + o.pos + 1, o.route.begin() + end, c) !=
+           o.route.begin() + end;
+  };
+  // A side cell on the other's way only helps if the robot drives on from it, ahead of the
+  // other, instead of coming straight back.
   const std::int32_t saved = s.penalty[avoid];
   s.penalty[avoid] = std::numeric_limits<std::int32_t>::max() / 4;
-  const bool ok = s.search.find(side, r.goal, s.penalty, s.buf);
+  bool found = false;
+  for (Move m : kMoves) {
+    const Cell n = s.grid.step(r.cell, m);
+    if (n == kNoCell || n == avoid || !s.graph.allows(r.cell, n) || s.occ[n] >= 0) continue;
+    if (!s.search.find(n, r.goal, s.penalty, s.buf)) continue;
+    if (on_its_way(n) && s.buf.size() > 1 && s.buf[1] == r.cell) continue;
+    found = true;
+    break;
+  }
   s.penalty[avoid] = saved;
-  if (!ok) return false;
+  if (!found) return false;
   s.buf.insert(s.buf.begin(), r.cell);
   ++r.reroutes;
   ++s.stats.step_asides;

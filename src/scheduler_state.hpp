@@ -70,6 +70,7 @@ struct State {
   std::vector<Request> req;
   std::vector<std::int32_t> stack_at;
   std::vector<std::int32_t> next_claimant;
+  std::vector<std::int64_t> stuck_aside;  // step at which the robot could not step aside
   std::vector<std::int32_t> stack;
   std::vector<Cell> buf;
   std::vector<Cell> buf2;
@@ -97,7 +98,7 @@ void resolve_moves(State& s);
 // Recovery (scheduler_recovery.cpp): detours, yields of parked robots, step-asides.
 void try_detour(State& s, std::int32_t robot);
 void yield_for(State& s, std::int32_t parked, std::int32_t blocker);
-bool step_aside(State& s, std::int32_t robot, Cell avoid);
+bool step_aside(State& s, std::int32_t robot, std::int32_t other);
 void adopt_route(State& s, std::int32_t robot, std::vector<Cell>& route);
 bool hold_loop(State& s, std::int32_t robot);
 

@@ -55,6 +55,7 @@ std::string describe_unfinished(const State& s, int limit) {
     if (static_cast<std::size_t>(r.pos) + 1 < r.route.size()) {
       const Cell next = r.route[r.pos + 1];
       out += fmt::format(" waits {} steps for {}", r.wait, at(next));
+      if (r.reroutes > 0) out += fmt::format(" (re-routed {} times)", r.reroutes);
       const std::int32_t o = s.occ[next];
       if (o >= 0) {
         out += fmt::format(" held by robot {}{}", o,

@@ -1,0 +1,44 @@
+// `tracs plan` end to end: summary line, output files accepted by `tracs validate`, exit codes.
+#include <gtest/gtest.h>
+
+#include "cli_run.hpp"
+
+namespace tracs {
+namespace {
+
+const std::string kData = TRACS_TEST_DATA;
+const std::string kMap = kData + "/warehouse-10-20-10-2-1.map";
+const std::string kScen = kData + "/warehouse-10-20-10-2-1-random-1.scen";
+
+TEST(CliPlan, StayWritesTextAndJsonThatValidate) {
+  test::TempDir dir("plan-stay");
+  const std::string txt = dir.path("p.txt");
+  const std::string js = dir.path("p.json");
+  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 60 -o " + txt +
+                               " --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("solved"), std::string::npos);
+  EXPECT_NE(r.output.find("planning_ms="), std::string::npos);
+  EXPECT_NE(r.output.find("graph_ms="), std::string::npos);
+  for (const std::string& f : {txt, js}) {
+    const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 60 --solution " + f);
+    EXPECT_EQ(v.code, 0) << f << ": " << v.output;
+  }
+}
+
+TEST(CliPlan, VanishWritesJsonThatValidates) {
+  test::TempDir dir("plan-vanish");
+  const std::string js = dir.path("p.json");
+  const auto r = test::run_cli("plan --map " + kMap + " --random 80 --seed 5 --at-goal vanish --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(js));
+}
+
+TEST(CliPlan, BadInputExitsTwo) {
+  EXPECT_EQ(test::run_cli("plan --map " + kData + "/missing.map --random 5").code, 2);
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 100000").code, 2);
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --rho 2").code, 2);
+}
+
+}  // namespace
+}  // namespace tracs

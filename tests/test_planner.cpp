@@ -1,0 +1,96 @@
+// solve(): the whole pipeline on generated warehouses, checked by the independent validator
+// and along the graph's allowed moves; metrics against their definitions (SPEC §2).
+#include <gtest/gtest.h>
+
+#include "scheduler_test_util.hpp"
+#include "tracs/grid_search.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/validator.hpp"
+#include "tracs/warehouse_generator.hpp"
+
+namespace tracs {
+namespace {
+
+Grid small_warehouse() {
+  WarehouseLayout l;
+  l.block_rows = 4;
+  l.block_cols = 3;
+  l.workstation_left = 4;
+  l.workstation_right = 4;
+  return generate_warehouse(l);
+}
+
+void expect_valid(const BuiltGraph& bg, const Instance& inst, const PlanResult& res) {
+  const ValidationReport report = validate_solution(bg.graph.grid(), inst, res.solution);
+  EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations[0].describe());
+  const auto errors = testutil::check_plan(bg.graph, inst, res.solution);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
+TEST(Planner, SolvesBothVariantsWithConsistentMetrics) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const Instance inst = random_instance(grid, 40, 7);
+  for (Variant v : {Variant::kStay, Variant::kVanish}) {
+    PlanOptions opt;
+    opt.variant = v;
+    const PlanResult res = solve(bg, inst, opt);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
+    expect_valid(bg, inst, res);
+    const PlanMetrics& m = res.metrics;
+    EXPECT_EQ(m.success_rate, 1.0);
+    EXPECT_TRUE(m.validated);
+    std::int64_t flow = 0, makespan = 0, lb = 0, visits = 0;
+    std::size_t sampled = 0;
+    for (std::size_t i = 0; i < inst.size(); ++i) {
+      flow += res.finish[i];
+      makespan = std::max(makespan, res.finish[i]);
+      const int d = bfs_distances(grid, inst.starts[i])[inst.goals[i]];
+      lb += d;
+      sampled += d > 0;
+      const auto& p = res.solution.paths[i];
+      for (std::size_t t = 1; t < p.size(); ++t) visits += p[t] != p[t - 1];
+    }
+    EXPECT_EQ(m.flowtime, flow);
+    EXPECT_EQ(m.makespan, makespan);
+    EXPECT_EQ(m.lower_bound, lb);
+    EXPECT_EQ(m.cell_visits, visits);
+    EXPECT_GE(m.flowtime, m.lower_bound);
+    std::size_t counted = 0;
+    for (const auto& q : m.path_quality) {
+      counted += q.count;
+      if (q.count > 0) {
+        EXPECT_GE(q.p5, 1.0);  // no route beats the undirected BFS distance
+        EXPECT_LE(q.p5, q.median);
+        EXPECT_LE(q.median, q.p95);
+      }
+    }
+    EXPECT_EQ(counted, sampled);
+    const nlohmann::json j = metrics_to_json(m);
+    EXPECT_EQ(j["flowtime"].get<std::int64_t>(), flow);
+    EXPECT_TRUE(j["path_quality"].contains("100+"));
+  }
+}
+
+TEST(Planner, DeterministicForAnyThreadCount) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const Instance inst = random_instance(grid, 30, 3);
+  PlanOptions a;
+  PlanOptions b;
+  b.router.threads = 2;
+  const PlanResult ra = solve(bg, inst, a);
+  const PlanResult rb = solve(bg, inst, b);
+  ASSERT_EQ(ra.status, PlanStatus::kSolved) << ra.message;
+  EXPECT_EQ(ra.solution.paths, rb.solution.paths);
+}
+
+TEST(Planner, StatusNamesAreStable) {
+  EXPECT_EQ(to_string(PlanStatus::kSolved), "solved");
+  EXPECT_EQ(to_string(PlanStatus::kTimeLimit), "time_limit");
+  EXPECT_EQ(to_string(PlanStatus::kNoProgress), "no_progress");
+  EXPECT_EQ(to_string(PlanStatus::kStepLimit), "step_limit");
+}
+
+}  // namespace
+}  // namespace tracs
