@@ -3,6 +3,9 @@ add_library(tracs
   aisles.cpp
   atomic_file.cpp
   connectivity_repair.cpp
+  cell_search.cpp
+  edge_scheduler.cpp
+  goal_avoidance.cpp
   graph_builder.cpp
   graph_route_cache.cpp
   grid.cpp
@@ -18,13 +21,22 @@ add_library(tracs
   local_access.cpp
   map_io.cpp
   path_quality.cpp
+  plan_metrics.cpp
+  planner.cpp
   routing_graph.cpp
   scen_io.cpp
+  scheduler_admission.cpp
+  scheduler_demand.cpp
+  scheduler_gate.cpp
+  scheduler_recovery.cpp
+  scheduler_resolve.cpp
+  scheduler_watchdog.cpp
   solution.cpp
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp
   solution_writers.cpp
+  termination.cpp
   text_lines.cpp
   validator.cpp
   warehouse_generator.cpp
