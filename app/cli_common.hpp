@@ -20,5 +20,7 @@ void add_validate_command(CLI::App& app, Runner& run);
 void add_graph_command(CLI::App& app, Runner& run);
 void add_plan_command(CLI::App& app, Runner& run);
 void add_bench_commands(CLI::App& app, Runner& run);
+// The protocols under `bench` (cmd_bench_protocols.cpp); called by add_bench_commands.
+void add_bench_protocol_commands(CLI::App& bench, Runner& run);
 
 }  // namespace tracs::cli

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB TRACS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(tracs_tests ${TRACS_TEST_SOURCES})
-target_link_libraries(tracs_tests PRIVATE tracs::tracs GTest::gtest_main fmt::fmt tracs_warnings)
+target_link_libraries(tracs_tests PRIVATE tracs::tracs GTest::gtest_main fmt::fmt tracs_warnings
+                      $<$<TARGET_EXISTS:tracs_bench_harness>:tracs_bench_harness>)
 target_compile_definitions(tracs_tests PRIVATE
   TRACS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   $<$<TARGET_EXISTS:tracs_cli>:TRACS_CLI="$<TARGET_FILE:tracs_cli>">)

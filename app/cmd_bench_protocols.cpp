@@ -1,0 +1,218 @@
+// `tracs bench fixed-scene | budget | traffic | movingai`: option parsing only; the protocols
+// live in harness/ (protocols.hpp).
+#include <fmt/format.h>
+
+#include <fstream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "harness/protocols.hpp"
+#include "plot_runner.hpp"
+
+namespace tracs::cli {
+
+namespace {
+
+using harness::CommonOptions;
+using harness::MapChoice;
+
+struct CommonArgs {
+  std::string out;
+  std::vector<std::string> peers;
+  bool no_tracs = false;
+  bool keep_plans = false;
+  bool no_figures = false;
+  int threads = 0;
+};
+
+// The command line as typed, for summary.md ("the exact command line that produced it").
+std::string own_command_line() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string line;
+  std::size_t i = 0;
+  bool first = true;
+  while (i < all.size()) {
+    std::size_t end = all.find('\0', i);
+    if (end == std::string::npos) end = all.size();
+    std::string arg = all.substr(i, end - i);
+    if (first) {
+      arg = "tracs";  // the build path says nothing to a reader
+      first = false;
+    }
+    if (arg.find_first_of(" '\"{}$*?") != std::string::npos) {
+      std::string q = "'";
+      for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = q + "'";
+    }
+    line += (line.empty() ? "" : " ") + arg;
+    i = end + 1;
+  }
+  return line;
+}
+
+void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default_limit,
+                const char* limit_name) {
+  cmd->add_option("--out", a.out, "Output folder (runs.csv, summary.md, figures)")->required();
+  cmd->add_option("--peer", a.peers,
+                  "Another planner: NAME='COMMAND' with {map} {scen} {n} {seed} {time_limit} "
+                  "{out}; repeatable")
+      ->allow_extra_args(false);
+  cmd->add_flag("--no-tracs", a.no_tracs, "Run only the peers");
+  cmd->add_flag("--keep-plans", a.keep_plans, "Keep every plan file under DIR/plans");
+  cmd->add_flag("--no-figures", a.no_figures, "Skip the matplotlib figures");
+  cmd->add_option("--threads", a.threads, "TRACS routing threads (0: library default)")
+      ->check(CLI::NonNegativeNumber);
+  time_limit = default_limit;
+  cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+CommonOptions common_options(const CommonArgs& a, double time_limit) {
+  CommonOptions o;
+  o.out_dir = a.out;
+  for (const auto& p : a.peers) o.peers.push_back(harness::parse_peer(p));
+  o.run_tracs = !a.no_tracs;
+  o.keep_plans = a.keep_plans;
+  o.time_limit_s = time_limit;
+  o.tracs.threads = a.threads;
+  o.command_line = own_command_line();
+  if (!a.no_figures) o.draw = run_plot_script;
+  if (!o.run_tracs && o.peers.empty()) {
+    throw std::invalid_argument("--no-tracs leaves nothing to run: add a --peer");
+  }
+  return o;
+}
+
+void add_map_choice(CLI::App* cmd, MapChoice& m, std::string& map_file) {
+  auto* preset = cmd->add_option("--preset", m.preset, "Generated warehouse preset")
+                     ->check(CLI::IsMember({"81x125", "207x457", "307x927"}))
+                     ->capture_default_str();
+  cmd->add_option("--map", map_file, "A .map file instead of a preset")
+      ->check(CLI::ExistingFile)
+      ->excludes(preset);
+}
+
+std::vector<Variant> variants_of(const std::string& v) {
+  if (v == "both") return {Variant::kStay, Variant::kVanish};
+  return {*parse_variant(v)};
+}
+
+}  // namespace
+
+void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
+  {  // fixed-scene
+    auto o = std::make_shared<harness::FixedSceneOptions>();
+    auto a = std::make_shared<CommonArgs>();
+    auto limit = std::make_shared<double>();
+    auto map_file = std::make_shared<std::string>();
+    auto variant = std::make_shared<std::string>("stay");
+    auto ns = std::make_shared<std::vector<std::size_t>>();
+    CLI::App* cmd = bench.add_subcommand(
+        "fixed-scene", "One warehouse, N = 100..1000, several seeds (paper Table I, Fig. 3)");
+    add_common(cmd, *a, *limit, 600.0, "--time-limit");
+    add_map_choice(cmd, o->map, *map_file);
+    cmd->add_option("--n", *ns, "Fleet sizes, comma separated (default 100,200,...,1000)")
+        ->delimiter(',')
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--seeds", o->seeds, "Seeds 1..K per N")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--variant", *variant, "At-goal variant")
+        ->check(CLI::IsMember({"stay", "vanish", "both"}))
+        ->capture_default_str();
+    cmd->callback([&run, o, a, limit, map_file, variant, ns] {
+      run = [o, a, limit, map_file, variant, ns] {
+        o->common = common_options(*a, *limit);
+        if (!map_file->empty()) o->map.map_file = *map_file;
+        o->ns = *ns;
+        if (o->ns.empty()) {
+          for (std::size_t n = 100; n <= 1000; n += 100) o->ns.push_back(n);
+        }
+        o->variants = variants_of(*variant);
+        return harness::run_fixed_scene(*o);
+      };
+    });
+  }
+  {  // budget
+    auto o = std::make_shared<harness::BudgetOptions>();
+    auto a = std::make_shared<CommonArgs>();
+    auto limit = std::make_shared<double>();
+    auto map_file = std::make_shared<std::string>();
+    auto variant = std::make_shared<std::string>("stay");
+    CLI::App* cmd = bench.add_subcommand(
+        "budget", "Double N from --start until a run fails or exceeds the budget (Table II)");
+    add_common(cmd, *a, *limit, 600.0, "--budget");
+    add_map_choice(cmd, o->map, *map_file);
+    cmd->add_option("--start", o->start, "First fleet size")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--max-n", o->max_n, "Stop doubling above this N (0: no cap)")
+        ->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Instance seed")->capture_default_str();
+    cmd->add_option("--variant", *variant, "At-goal variant")
+        ->check(CLI::IsMember({"stay", "vanish"}))
+        ->capture_default_str();
+    cmd->callback([&run, o, a, limit, map_file, variant] {
+      run = [o, a, limit, map_file, variant] {
+        o->common = common_options(*a, *limit);
+        if (!map_file->empty()) o->map.map_file = *map_file;
+        o->variant = *parse_variant(*variant);
+        return harness::run_budget(*o);
+      };
+    });
+  }
+  {  // traffic
+    auto o = std::make_shared<harness::TrafficOptions>();
+    auto a = std::make_shared<CommonArgs>();
+    auto limit = std::make_shared<double>();
+    auto map_file = std::make_shared<std::string>();
+    auto variant = std::make_shared<std::string>("stay");
+    CLI::App* cmd = bench.add_subcommand(
+        "traffic", "Occupancy and contention heatmaps for one instance (paper Fig. 5)");
+    add_common(cmd, *a, *limit, 600.0, "--time-limit");
+    add_map_choice(cmd, o->map, *map_file);
+    cmd->add_option("--n", o->n, "Fleet size")->check(CLI::PositiveNumber)->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Instance seed")->capture_default_str();
+    cmd->add_option("--variant", *variant, "At-goal variant")
+        ->check(CLI::IsMember({"stay", "vanish"}))
+        ->capture_default_str();
+    cmd->callback([&run, o, a, limit, map_file, variant] {
+      run = [o, a, limit, map_file, variant] {
+        o->common = common_options(*a, *limit);
+        if (!map_file->empty()) o->map.map_file = *map_file;
+        o->variant = *parse_variant(*variant);
+        return harness::run_traffic(*o);
+      };
+    });
+  }
+  {  // movingai
+    auto o = std::make_shared<harness::MovingaiOptions>();
+    auto a = std::make_shared<CommonArgs>();
+    auto limit = std::make_shared<double>();
+    auto map_file = std::make_shared<std::string>();
+    auto scens = std::make_shared<std::vector<std::string>>();
+    CLI::App* cmd = bench.add_subcommand("movingai", "MovingAI map and scens, first N rows, stay");
+    add_common(cmd, *a, *limit, 60.0, "--time-limit");
+    cmd->add_option("--map", *map_file, "MovingAI .map")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--scens", *scens, "Scen files, comma separated")
+        ->required()
+        ->delimiter(',')
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--n", o->ns, "Fleet sizes, comma separated")
+        ->required()
+        ->delimiter(',')
+        ->check(CLI::PositiveNumber);
+    cmd->callback([&run, o, a, limit, map_file, scens] {
+      run = [o, a, limit, map_file, scens] {
+        o->common = common_options(*a, *limit);
+        o->map_file = *map_file;
+        o->scens.assign(scens->begin(), scens->end());
+        return harness::run_movingai(*o);
+      };
+    });
+  }
+}
+
+}  // namespace tracs::cli
