@@ -18,6 +18,9 @@ struct PlanCheck {
   std::string error;  // why the file could not be read, or the first violation
   bool valid = false;
   std::int64_t violations = 0;
+  // Invalid only because robots end off their goals (collision-free otherwise): a partial
+  // plan, like PIBT's when it runs out of steps. Still invalid, still success rate 0.
+  bool only_goal_violations = false;
   std::int64_t soc = -1;
   std::int64_t makespan = -1;
   PlanStats stats;  // filled whenever the file was readable

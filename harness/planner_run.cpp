@@ -53,17 +53,18 @@ void judge_plan(RunRecord& r, RunResult& out, const BenchInstance& inst, Variant
     return;
   }
   out.stats = c.stats;
+  r.robots_at_goal = c.stats.robots_at_goal;
   r.valid = c.valid;
   r.violations = c.violations;
   if (!c.valid) {
-    r.status = "invalid";
+    r.status = c.only_goal_violations ? "partial" : "invalid";
     r.success_rate = 0.0;  // an invalid plan solves nothing, whatever it claims
     r.message = c.error;
     return;
   }
   r.success_rate = c.stats.success_rate;
-  r.solved = c.stats.success_rate >= 1.0;
-  r.status = r.solved ? "ok" : "unsolved";
+  r.solved = true;  // the validator checks that every robot ends on its goal
+  r.status = "ok";
   r.makespan = c.makespan;
   r.flowtime = c.soc;
   r.cell_visits = c.stats.cell_visits;

@@ -8,7 +8,7 @@ const std::vector<std::string>& record_columns() {
   static const std::vector<std::string> cols = {
       "protocol",    "planner",     "map",          "scen",
       "n",           "seed",        "variant",      "status",
-      "solved",      "valid",       "violations",   "success_rate",
+      "solved",      "valid",       "violations",   "success_rate", "robots_at_goal",
       "planning_ms", "graph_ms",    "wall_ms",      "makespan",
       "flowtime",    "lower_bound", "cell_visits",  "contention_events",
       "planner_contention_events",  "peak_rss_mb",  "time_limit_s",
@@ -35,6 +35,7 @@ std::vector<std::string> record_fields(const RunRecord& r, const std::vector<std
       {"valid", r.valid ? "true" : "false"},
       {"violations", std::to_string(r.violations)},
       {"success_rate", fmt::format("{:.4f}", r.success_rate)},
+      {"robots_at_goal", opt_int(r.robots_at_goal)},
       {"planning_ms", num(r.planning_ms)},
       {"graph_ms", num(r.graph_ms)},
       {"wall_ms", num(r.wall_ms)},

@@ -17,12 +17,14 @@ struct RunRecord {
   std::int64_t n = 0;
   std::uint64_t seed = 0;
   std::string variant;  // stay | vanish
-  // ok | unsolved | invalid | timeout | crashed | no_output | unreadable | error
+  // ok | partial (collision-free, some robots off their goals: invalid) | invalid | timeout |
+  // crashed | no_output | unreadable | error
   std::string status;
   bool solved = false;  // valid and every robot at its goal
   bool valid = false;   // the validator accepted the plan
   std::int64_t violations = 0;
   double success_rate = 0.0;  // 0 whenever !valid
+  std::int64_t robots_at_goal = -1;  // robots whose path ends on their goal, valid or not
   double planning_ms = 0.0;   // TRACS: solve() time; peers: wall time of the command
   double graph_ms = 0.0;      // TRACS only: routing-graph construction
   double wall_ms = 0.0;       // fork to reap, for everyone

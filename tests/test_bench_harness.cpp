@@ -137,6 +137,7 @@ TEST(PlanStats, CountsVisitsAndHoldsFromThePlan) {
   sol.paths = {{0, 0, 0, 1, 2, 2}, {3, 3, 3, 3, 3, 3}};
   const PlanStats s = plan_stats(grid, inst, sol);
   EXPECT_DOUBLE_EQ(s.success_rate, 1.0);
+  EXPECT_EQ(s.robots_at_goal, 2);
   EXPECT_EQ(s.cell_visits, 2);
   EXPECT_EQ(s.held_events, 2);  // the two waits before its first move; the final wait is not
   EXPECT_EQ(s.visits_per_cell, (std::vector<std::int32_t>{0, 1, 1, 0}));
