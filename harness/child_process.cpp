@@ -27,6 +27,31 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The running child's process group, for the signal handler below. Children live in their own
+// groups (so a timeout kills exactly them), which also means a Ctrl-C at the terminal does not
+// reach them: the harness forwards it, or an interrupted benchmark would leave its planner
+// running. A signal handler can only see globals; this one holds no settings.
+volatile sig_atomic_t g_child_group = 0;
+
+extern "C" void forward_and_die(int sig) {
+  if (g_child_group > 0) ::kill(-static_cast<pid_t>(g_child_group), SIGKILL);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+void install_forwarding() {
+  static const bool once = [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction sa {};
+      sa.sa_handler = forward_and_die;
+      sigemptyset(&sa.sa_mask);
+      ::sigaction(sig, &sa, nullptr);
+    }
+    return true;
+  }();
+  (void)once;
+}
+
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -34,6 +59,7 @@ double ms_since(Clock::time_point t0) {
 // Reaps pid, killing its process group at the deadline. read_fd (or -1) is drained meanwhile
 // so a child writing a large result never blocks on a full pipe.
 ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_point deadline) {
+  g_child_group = pid;
   ChildResult r;
   bool killed = false;
   int status = 0;
@@ -67,6 +93,7 @@ ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_p
   }
   if (read_fd >= 0) ::close(read_fd);
   if (killed) ::kill(-pid, SIGKILL);  // stragglers that outlived the leader
+  g_child_group = 0;
   r.wall_ms = ms_since(t0);
   r.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports KiB
   if (killed) {
@@ -95,6 +122,7 @@ void write_all(int fd, const std::string& s) {
 
 ChildResult run_in_child(const std::function<void(std::string& out)>& work,
                          std::chrono::milliseconds timeout) {
+  install_forwarding();
   int fds[2];
   if (::pipe(fds) != 0) return {};
   std::cout.flush();
@@ -108,6 +136,7 @@ ChildResult run_in_child(const std::function<void(std::string& out)>& work,
   }
   if (pid == 0) {
     ::setpgid(0, 0);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::signal(sig, SIG_DFL);
     ::close(fds[0]);
     int code = 0;
     try {
@@ -129,6 +158,7 @@ ChildResult run_in_child(const std::function<void(std::string& out)>& work,
 
 ChildResult run_shell(const std::string& command, std::chrono::milliseconds timeout,
                       const std::filesystem::path& log_file) {
+  install_forwarding();
   std::cout.flush();
   std::cerr.flush();
   const auto t0 = Clock::now();
