@@ -3,14 +3,19 @@ add_library(tracs
   aisles.cpp
   atomic_file.cpp
   graph_builder.cpp
+  graph_route_cache.cpp
   grid.cpp
   grid_connectivity.cpp
   grid_search.cpp
+  hybrid_router.cpp
   input_error.cpp
   instance.cpp
   json_lines.cpp
+  junction_table.cpp
   lanes.cpp
+  local_access.cpp
   map_io.cpp
+  path_quality.cpp
   routing_graph.cpp
   scen_io.cpp
   solution.cpp
@@ -19,6 +24,7 @@ add_library(tracs
   solution_text_io.cpp
   text_lines.cpp
   validator.cpp
+  warehouse_generator.cpp
 )
 add_library(tracs::tracs ALIAS tracs)
 target_include_directories(tracs PUBLIC
