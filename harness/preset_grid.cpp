@@ -1,13 +1,11 @@
 #include "preset_grid.hpp"
 
-#include <stdexcept>
+#include "tracs/warehouse_generator.hpp"
 
 namespace tracs::harness {
 
-// TEMPORARY until the warehouse generator (foundation branch) is merged.
 Grid preset_grid(const std::string& preset) {
-  throw std::invalid_argument("warehouse preset '" + preset +
-                              "' needs the warehouse generator, not merged yet; use --map");
+  return generate_warehouse(warehouse_preset(preset));
 }
 
 }  // namespace tracs::harness
