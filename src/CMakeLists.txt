@@ -2,6 +2,7 @@
 add_library(tracs
   aisles.cpp
   atomic_file.cpp
+  connectivity_repair.cpp
   graph_builder.cpp
   graph_route_cache.cpp
   grid.cpp
@@ -12,6 +13,7 @@ add_library(tracs
   instance.cpp
   json_lines.cpp
   junction_table.cpp
+  lane_corners.cpp
   lanes.cpp
   local_access.cpp
   map_io.cpp
@@ -22,6 +24,7 @@ add_library(tracs
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp
+  solution_writers.cpp
   text_lines.cpp
   validator.cpp
   warehouse_generator.cpp

@@ -27,11 +27,17 @@ struct GraphOptions {
   int min_aisle_length = 3;
   // Cross aisles at most this wide that cut an aisle do not split it in the report.
   int max_crossing_gap = 3;
+  // Make the two lanes meeting at an inside corner one entering, one leaving (see
+  // resolve_corners in src/lanes.hpp); off only to measure what it buys.
+  bool corner_rule = true;
   // Repair strong connectivity (lane reversals, then two-way pieces). Without it the report
   // still says whether the result is strongly connected.
   bool repair = true;
   // Budget of trial lane reversals (each costs one SCC pass) before falling back to two-way.
   int max_flip_trials = 64;
+  // Rounds of local two-way repairs (one lane piece per sink component and round) before the
+  // global finish, which fixes everything in one pass but may choose longer pieces.
+  int two_way_rounds = 8;
 };
 
 // A straight corridor between obstacles, one lane of it: its cells in travel order.
@@ -59,6 +65,7 @@ struct GraphReport {
   int components = 0;          // strongly connected components of the directed cell graph
   int free_components = 0;     // connected free regions of the grid
   bool strongly_connected = false;  // every free region is one strongly connected component
+  int corner_conflicts = 0;    // inside corners whose lanes could not both be satisfied
   int flipped_lanes = 0;       // lanes reversed by the repair
   int two_way_repairs = 0;     // lane pieces made two-way by the repair
   std::vector<Cell> repaired_cells;  // cells whose moves the repair changed, ascending
