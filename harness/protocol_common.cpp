@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <fstream>
 #include <thread>
 
 #include "preset_grid.hpp"
@@ -103,6 +104,20 @@ std::string fmt_num(double v, int decimals) {
 
 std::string fmt_pct(double v) { return fmt::format("{:.1f}%", 100.0 * v); }
 
+namespace {
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+}  // namespace
+
 std::string summary_preamble(const std::string& title, const CommonOptions& o) {
   utsname u{};
   ::uname(&u);
@@ -113,7 +128,7 @@ std::string summary_preamble(const std::string& title, const CommonOptions& o) {
       "# {}\n\nCommand: `{}`\n\nMachine: {} {}, {} hardware threads; {}. Times are wall "
       "clock on a machine that may be shared. Per-run limit: {} s. `valid` is the verdict of "
       "the independent validator on the plan file, for every planner.\n\n",
-      title, o.command_line, u.sysname, u.machine, std::thread::hardware_concurrency(), date,
+      title, o.command_line, cpu_model(), u.sysname, u.machine, std::thread::hardware_concurrency(), date,
       o.time_limit_s);
 }
 

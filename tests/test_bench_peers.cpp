@@ -142,6 +142,26 @@ TEST(BenchPeers, SeededInstancesAreWrittenForPeersAndReproducible) {
   fs::remove_all(again);
 }
 
+TEST(BenchPeers, BudgetLadderStopsAtTheFirstFailure) {
+  const fs::path out = fresh_dir("budget");
+  const std::string cmd = std::string(TRACS_CLI) +
+                          " bench budget --no-tracs --no-figures --budget 5 --start 1 --map " +
+                          (kData / "bench/tiny.map").string() + " --out " + out.string() +
+                          " --peer 'bad=sh " + (kData / "peers/write_invalid.sh").string() +
+                          " {out}' 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const CsvTable t = read_csv(out / "runs.csv");
+  ASSERT_EQ(t.rows.size(), 1u);  // N=1 failed, so N=2, 4, 8 were never tried
+  auto r = row_of(t, "bad");
+  EXPECT_EQ(r["n"], "1");
+  EXPECT_EQ(r["within_budget"], "false");
+  EXPECT_EQ(r["budget_s"], "5");
+  std::ifstream md(out / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| bad | none |"), std::string::npos);
+  fs::remove_all(out);
+}
+
 TEST(BenchPeers, RejectsBadPeerSpecsAsBadInput) {
   const fs::path out = fresh_dir("badspec");
   const std::string cmd = std::string(TRACS_CLI) + " bench movingai --no-tracs --map " +
