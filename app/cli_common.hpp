@@ -22,5 +22,7 @@ void add_plan_command(CLI::App& app, Runner& run);
 // `tracs bench`: the parent of the benchmark protocols (SPEC §5), each added by one function.
 void add_bench_commands(CLI::App& app, Runner& run);
 void add_path_quality_bench(CLI::App& bench, Runner& run);
+// fixed-scene, budget, traffic, movingai (cmd_bench_protocols.cpp).
+void add_bench_protocol_commands(CLI::App& bench, Runner& run);
 
 }  // namespace tracs::cli

@@ -8,6 +8,7 @@ void add_bench_commands(CLI::App& app, Runner& run) {
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark protocol (SPEC §5)");
   bench->require_subcommand(1);
   add_path_quality_bench(*bench, run);
+  add_bench_protocol_commands(*bench, run);
 }
 
 }  // namespace tracs::cli
