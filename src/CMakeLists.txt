@@ -4,7 +4,6 @@ add_library(tracs
   atomic_file.cpp
   connectivity_repair.cpp
   cell_search.cpp
-  connectivity_repair.cpp
   edge_scheduler.cpp
   goal_avoidance.cpp
   graph_builder.cpp
