@@ -167,8 +167,14 @@ SolutionFile parse_solution_json(const std::string& text, const std::string& nam
     const std::size_t colon = what.find(": ", what.find("column"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(name, line, "invalid JSON: " + what);
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large (fuzzing)
+    throw InputError(name, 0, std::string("invalid JSON: ") + e.what());
   }
-  return JsonReader(text, name, grid).read(root);
+  try {
+    return JsonReader(text, name, grid).read(root);
+  } catch (const json::exception& e) {  // a value of the wrong type deep in the document
+    throw InputError(name, 0, std::string("unexpected JSON content: ") + e.what());
+  }
 }
 
 }  // namespace tracs::detail
