@@ -5,10 +5,11 @@
 // allowed-move mask is an orientation of the grid graph: aisles between shelf rows become
 // one-way aisles, and open areas a Manhattan grid of one-way streets. Parallel lanes alternate
 // direction (eqs. 1-2), counted from the nearer end of the map so that the outermost lanes
-// circle the map clockwise. Links whose removal disconnects the map (dead-end stubs, lone
-// corridors, single access lanes) stay two-way. Strong connectivity of the directed cell graph
-// is then checked per free region and repaired: first by reversing whole lanes, then by making
-// the fewest lane pieces two-way.
+// circle the map clockwise; at inside corners one lane enters and the other leaves. Links
+// whose removal disconnects the map (dead-end stubs, lone corridors, single access lanes)
+// stay two-way. Strong connectivity of the directed cell graph is then checked per free
+// region and repaired: first by reversing lanes, then by making few lane pieces two-way.
+// Design notes and measurements: docs/routing-graph.md.
 #pragma once
 
 #include <cstdint>
