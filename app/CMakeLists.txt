@@ -4,3 +4,7 @@ set_target_properties(tracs_cli PROPERTIES OUTPUT_NAME tracs)
 target_link_libraries(tracs_cli PRIVATE tracs::tracs CLI11::CLI11 fmt::fmt PkgConfig::CAIRO
                       tracs_warnings)
 target_compile_definitions(tracs_cli PRIVATE TRACS_PLOT_DIR="${PROJECT_SOURCE_DIR}/scripts/plots")
+# The graph renderer's legend text goes through fontconfig; linked directly to release its
+# caches at the end (FcFini), which LeakSanitizer would otherwise report.
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+target_link_libraries(tracs_cli PRIVATE PkgConfig::FONTCONFIG)

@@ -1,6 +1,7 @@
 #include "graph_render.hpp"
 
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <memory>
@@ -169,6 +170,7 @@ void render_graph_png(const BuiltGraph& built, const std::filesystem::path& file
     }
   }
   draw_legend(cr, grid.height() * s, width);
+  ctx.reset();
   cairo_surface_flush(surface.get());
   write_file_atomic(file, [&](std::ostream& out) {
     if (cairo_surface_write_to_png_stream(surface.get(), write_chunk, &out) !=
@@ -176,6 +178,11 @@ void render_graph_png(const BuiltGraph& built, const std::filesystem::path& file
       throw std::runtime_error("cannot encode PNG for " + file.string());
     }
   });
+  surface.reset();
+  // Drops cairo's font caches and fontconfig's, which otherwise live until exit (reported as
+  // leaks by LeakSanitizer). Nothing draws text after this in one CLI run.
+  cairo_debug_reset_static_data();
+  FcFini();
 }
 
 }  // namespace tracs::cli
