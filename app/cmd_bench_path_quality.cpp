@@ -34,6 +34,7 @@ struct Timings {
   double graph_ms = 0.0;
   double prepare_ms = 0.0;
   double route_ms = 0.0;
+  bool table = false;  // graph legs came from the junction table
 };
 
 void write_pairs_csv(const std::filesystem::path& file, const Grid& grid,
@@ -82,8 +83,14 @@ void write_summary_md(const std::filesystem::path& file, const std::string& sour
     out << fmt::format("- graph build {:.1f} ms, router prepare {:.1f} ms, routing all pairs "
                        "{:.2f} ms ({} thread(s))\n",
                        t.graph_ms, t.prepare_ms, t.route_ms, a.router.threads);
-    out << fmt::format("- search expansions {}, table lookups {}, cache hits {}, misses {}\n",
-                       st.expansions, st.table_lookups, st.cache_hits, st.cache_misses);
+    const std::uint64_t queries = st.cache_hits + st.cache_misses;
+    out << fmt::format("- graph legs from {}; search expansions {}, table lookups {}, cache hits "
+                       "{}, misses {} (hit rate {})\n",
+                       t.table ? "the prepared junction table" : "A* + (entry, exit) cache",
+                       st.expansions, st.table_lookups, st.cache_hits, st.cache_misses,
+                       queries ? fmt::format("{:.1f}%", 100.0 * static_cast<double>(st.cache_hits) /
+                                                            static_cast<double>(queries))
+                               : std::string("n/a"));
     if (unroutable > 0) out << fmt::format("- **{} pairs could not be routed**\n", unroutable);
   });
 }
@@ -102,6 +109,7 @@ int run_path_quality(const PathQualityArgs& a) {
   t.graph_ms = ms_since(t0);
   HybridRouter router(built.graph, a.router);
   t.prepare_ms = router.prepare_ms();
+  t.table = router.has_table();
   auto pairs = sample_path_quality_pairs(grid, {.pairs_per_bucket = a.pairs, .seed = a.seed});
   t0 = Clock::now();
   const PathQualityReport report = measure_path_quality(router, std::move(pairs));
@@ -153,6 +161,8 @@ void add_path_quality_bench(CLI::App& bench, Runner& run) {
   cmd->add_option("--radius", args->router.radius, "Local search radius (moves)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1'000'000));
+  cmd->add_flag("!--no-table", args->router.use_table,
+                "Graph legs by A* with the (entry, exit) cache, not the prepared junction table");
   cmd->add_option("--threads", args->router.threads, "Routing threads")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "../tests/toy_orientation.hpp"
+#include "tracs/graph_builder.hpp"
 #include "tracs/hybrid_router.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
@@ -25,7 +25,7 @@ const Fixture* warehouse_fixture() {
     const auto scen = dir / "warehouse-10-20-10-2-1-random-1.scen";
     if (!std::filesystem::exists(map) || !std::filesystem::exists(scen)) return nullptr;
     const tracs::Grid grid = tracs::read_map(map);
-    auto* out = new Fixture{tracs::test::toy_oriented_graph(grid), {}};
+    auto* out = new Fixture{tracs::build_routing_graph(grid).graph, {}};
     out->instance = tracs::make_instance(grid, tracs::read_scen(scen), 1000);
     return out;
   }();

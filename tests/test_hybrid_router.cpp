@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "toy_orientation.hpp"
+#include "tracs/graph_builder.hpp"
 #include "tracs/graph_route_cache.hpp"
 #include "tracs/hybrid_router.hpp"
 #include "tracs/junction_table.hpp"
@@ -119,9 +120,9 @@ TEST(HybridRouter, UnreachableAndBlockedGiveEmpty) {
 }
 
 // Every ordered pair of free cells: the route is valid and as short as the allowed moves
-// permit, whether the graph legs come from the table or from A* with the cache.
-TEST(HybridRouter, ShortestOverAllowedMovesOnSmallWarehouse) {
-  const RoutingGraph rg = test::toy_oriented_graph(small_warehouse());
+// permit, whether the graph legs come from the table or from A* with the cache. `min_pairs`
+// guards against a policy that connects (almost) nothing.
+void expect_shortest_everywhere(const RoutingGraph& rg, int min_pairs) {
   const Grid& g = rg.grid();
   HybridRouter with_table(rg, {.use_table = true});
   HybridRouter with_astar(rg, {.use_table = false});
@@ -144,9 +145,35 @@ TEST(HybridRouter, ShortestOverAllowedMovesOnSmallWarehouse) {
       reachable += d[t] >= 0;
     }
   }
-  EXPECT_GT(reachable, 10000);  // the toy policy connects most of this map
+  EXPECT_GE(reachable, min_pairs);
   EXPECT_GT(with_astar.stats().cache_hits, 0u);
   EXPECT_GT(with_table.stats().table_lookups, 0u);
+}
+
+TEST(HybridRouter, ShortestOverAllowedMovesOnSmallWarehouse) {
+  const Grid g = small_warehouse();
+  expect_shortest_everywhere(test::toy_oriented_graph(g), 10000);
+  const std::size_t n = g.free_count();
+  expect_shortest_everywhere(build_routing_graph(g).graph, static_cast<int>(n * n));
+}
+
+// Dead-end stubs, a lone corridor and a pillar: the builder keeps some links two-way, so the
+// local searches meet lanes that lead both ways.
+TEST(HybridRouter, ShortestOverAllowedMovesWithTwoWayLanes) {
+  const Grid g = grid_from(
+      "..........@...\n"
+      ".@@@@.@@.@@.@.\n"
+      ".......@......\n"
+      "@@@.@@@@@@@.@@\n"
+      "..........@...\n"
+      ".@@.@@.@......\n"
+      "...........@..\n",
+      14, 7);
+  const BuiltGraph built = build_routing_graph(g);
+  ASSERT_TRUE(built.report.strongly_connected);
+  ASSERT_GT(built.report.two_way_cells, 0);
+  const std::size_t n = g.free_count();
+  expect_shortest_everywhere(built.graph, static_cast<int>(n * n));
 }
 
 TEST(HybridRouter, TableMatchesGraphAStar) {

@@ -6,7 +6,8 @@
 // collects the k nearest junctions it reaches (it does not expand past a junction: from there
 // on the graph search is exact and cheaper); the search into the goal over reversed moves
 // does the same. On a one-way lane that yields the lane's end, on a two-way lane both ends,
-// so with k >= 2 the composition is a shortest route over the allowed moves. Graph legs come
+// so with k >= 2 (and two-way lanes whose ends lie within `radius` moves of every cell) the
+// composition is a shortest route over the allowed moves. Graph legs come
 // from a junction-to-junction table built once ("prepare") when it fits in
 // `table_max_bytes`, otherwise from A* on the routing graph with a cache keyed by the ordered
 // (entry, exit) junction pair. Every step of every route obeys RoutingGraph::allows().
@@ -49,7 +50,8 @@ class HybridRouter {
   HybridRouter& operator=(const HybridRouter&) = delete;
 
   // Cells from start to goal inclusive; every step obeys graph.allows(); empty if unreachable
-  // (or if start or goal is blocked). Uses the router's own workspace: one caller at a time.
+  // (or if start or goal is blocked). route() and route_all() use the router's own workspace:
+  // one call at a time per router (route_all parallelises inside).
   std::vector<Cell> route(Cell start, Cell goal);
   // All robots, in parallel on options.threads threads; identical for any thread count.
   std::vector<std::vector<Cell>> route_all(const std::vector<Cell>& starts,
