@@ -1,6 +1,6 @@
-// `tracs bench path-quality (--map M | --preset NAME)`: route / shortest-path ratios of HybridRouter per distance
-// bucket (SPEC §2 and §5, paper sec. III "Path Quality"): pairs.csv, summary.csv, summary.md
-// and path_quality.png in the output directory.
+// `tracs bench path-quality (--map M | --preset NAME)`: route / shortest-path ratios of
+// HybridRouter per distance bucket (SPEC §2 and §5, paper sec. III "Path Quality"):
+// pairs.csv, summary.csv, summary.md and path_quality.png in the output directory.
 #include <fmt/format.h>
 
 #include <chrono>
