@@ -218,10 +218,12 @@ TEST(HybridRouter, CacheReturnsWhatAFreshSearchReturns) {
   EXPECT_GT(cache.size(), 0u);
 }
 
-// 1 and 4 threads give the same routes, on the MovingAI warehouse (table) and with A*.
+// 1 and 4 threads give the same routes on the MovingAI warehouse, with the table (route_all
+// on 4 threads against route() one robot at a time: one table build keeps this cheap under
+// TSan) and with A* and caches filled in different orders.
 TEST(HybridRouter, ParallelRoutesIndependentOfThreadCount) {
   const Grid g = read_map(TRACS_TEST_DATA "/warehouse-10-20-10-2-1.map");
-  const RoutingGraph rg = test::toy_oriented_graph(g);
+  const RoutingGraph rg = build_routing_graph(g).graph;
   std::vector<Cell> free;
   for (Cell c = 0; c < static_cast<Cell>(g.size()); ++c) {
     if (g.is_free(c)) free.push_back(c);
@@ -232,18 +234,22 @@ TEST(HybridRouter, ParallelRoutesIndependentOfThreadCount) {
     starts.push_back(free[rng.below(free.size())]);
     goals.push_back(free[rng.below(free.size())]);
   }
-  for (bool table : {true, false}) {
-    HybridRouter one(rg, {.threads = 1, .use_table = table});
-    HybridRouter four(rg, {.threads = 4, .use_table = table});
-    const auto a = one.route_all(starts, goals);
-    const auto b = four.route_all(starts, goals);
-    ASSERT_EQ(a, b);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].empty()) expect_valid(rg, a[i], starts[i], goals[i]);
-    }
-    // Routing one by one with the same router gives the same answer again (warm cache).
-    for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(four.route(starts[i], goals[i]), a[i]);
+  HybridRouter table(rg, {.threads = 4, .use_table = true});
+  ASSERT_TRUE(table.has_table());
+  const auto a = table.route_all(starts, goals);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(table.route(starts[i], goals[i]), a[i]);
+    expect_valid(rg, a[i], starts[i], goals[i]);  // one strongly connected region: all routed
   }
+  HybridRouter one(rg, {.threads = 1, .use_table = false});
+  HybridRouter four(rg, {.threads = 4, .use_table = false});
+  const auto b = one.route_all(starts, goals);
+  ASSERT_EQ(four.route_all(starts, goals), b);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    EXPECT_EQ(b[i].size(), a[i].size());  // both shortest; ties may differ between the two
+  }
+  for (std::size_t i = 0; i < 50; ++i) EXPECT_EQ(four.route(starts[i], goals[i]), b[i]);
+  EXPECT_GT(four.stats().cache_hits, 0u);
 }
 
 TEST(HybridRouter, RejectsBadOptions) {
