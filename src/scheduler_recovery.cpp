@@ -2,8 +2,6 @@
 // take a parked robot away from its goal and back when another robot must cross it, and a step
 // aside for one of two robots that face each other.
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 #include "scheduler_state.hpp"
@@ -112,12 +110,6 @@ void yield_for(State& s, std::int32_t parked, std::int32_t blocker) {
   s.penalty[goal] = saved;
   if (!back) return;
   loop.insert(loop.end(), s.buf.begin() + 1, s.buf.end());
-  if (std::getenv("TRACS_DEBUG_YIELD")) {
-    const Point a = s.grid.point(goal);
-    std::fprintf(stderr, "t=%lld yield robot %d at (%d,%d) for robot %d (blocker goal %d,%d) loop %zu real %d holds %d\n",
-                 static_cast<long long>(s.t), parked, a.x, a.y, blocker, s.grid.point(b.goal).x,
-                 s.grid.point(b.goal).y, loop.size(), int(b.counted), p.holds);
-  }
   // Replay the parked steps into the path, then drive the loop.
   while (p.path.size() < static_cast<std::size_t>(s.t) + 1) p.path.push_back(goal);
   p.phase = Phase::kMoving;

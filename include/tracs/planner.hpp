@@ -23,7 +23,14 @@ struct PlanOptions {
   Variant variant = Variant::kStay;
   double rho = 1.0;          // capacity ratio of C(e) = max(1, floor(rho * l(e)))
   int headway = 0;           // Delta, steps between entries to one edge
-  RouterOptions router;      // k, radius, threads of the hybrid router
+  // k, radius, threads of the hybrid router. The junction table is off by default: on maps
+  // whose open areas are street grids (thousands of junctions) building it costs more than
+  // the A* + cache it replaces (warehouse-10-20-10-2-1: 355-735 ms vs 120 ms for N=1000).
+  RouterOptions router = [] {
+    RouterOptions r;
+    r.use_table = false;
+    return r;
+  }();
   double time_limit_s = 60;  // wall clock for routing + scheduling (<= 0: none)
   std::int64_t max_steps = 0;  // hard step limit (0: automatic, 64 x (width + height) + 1000)
   bool avoid_goals = true;   // stay: refine routes away from goals parked before they pass
