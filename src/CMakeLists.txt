@@ -2,6 +2,7 @@
 add_library(tracs
   aisles.cpp
   atomic_file.cpp
+  connectivity_repair.cpp
   cell_search.cpp
   edge_scheduler.cpp
   goal_avoidance.cpp
@@ -15,6 +16,7 @@ add_library(tracs
   instance.cpp
   json_lines.cpp
   junction_table.cpp
+  lane_corners.cpp
   lanes.cpp
   local_access.cpp
   map_io.cpp
@@ -33,6 +35,7 @@ add_library(tracs
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp
+  solution_writers.cpp
   termination.cpp
   text_lines.cpp
   validator.cpp

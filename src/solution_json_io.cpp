@@ -1,4 +1,4 @@
-// TRACS's JSON solution format (solution_io.hpp).
+// Reading TRACS's JSON solution format (solution_io.hpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -112,6 +112,8 @@ class JsonReader {
     f.starts.assign(n, Point{});
     f.goals.assign(n, Point{});
     std::vector<bool> seen(n, false);
+    bool all_starts = true;
+    bool all_goals = true;
     for (std::size_t k = 0; k < n; ++k) {
       const JsonPath at{"agents", std::to_string(k)};
       const json& a = agents[k];
@@ -126,6 +128,8 @@ class JsonReader {
       }
       if (seen[id]) fail({"agents", std::to_string(k), "id"}, fmt::format("id {} given twice", id));
       seen[id] = true;
+      all_starts = all_starts && a.contains("start");
+      all_goals = all_goals && a.contains("goal");
       if (a.contains("start")) f.starts[id] = point(a["start"], {"agents", std::to_string(k), "start"});
       if (a.contains("goal")) f.goals[id] = point(a["goal"], {"agents", std::to_string(k), "goal"});
       if (!a.contains("path")) fail(at, "agent has no \"path\"");
@@ -139,6 +143,9 @@ class JsonReader {
         }
       }
     }
+    // Claims are all or nothing: a partial list would read as (0,0) for the rest.
+    if (!all_starts) f.starts.clear();
+    if (!all_goals) f.goals.clear();
   }
 
   const std::string& text_;
@@ -160,59 +167,14 @@ SolutionFile parse_solution_json(const std::string& text, const std::string& nam
     const std::size_t colon = what.find(": ", what.find("column"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(name, line, "invalid JSON: " + what);
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large (fuzzing)
+    throw InputError(name, 0, std::string("invalid JSON: ") + e.what());
   }
-  return JsonReader(text, name, grid).read(root);
+  try {
+    return JsonReader(text, name, grid).read(root);
+  } catch (const json::exception& e) {  // a value of the wrong type deep in the document
+    throw InputError(name, 0, std::string("unexpected JSON content: ") + e.what());
+  }
 }
 
 }  // namespace tracs::detail
-
-namespace tracs {
-
-void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta) {
-  if (solution.paths.size() != inst.size()) {
-    throw std::invalid_argument(fmt::format("solution has {} paths for {} robots",
-                                            solution.paths.size(), inst.size()));
-  }
-  const bool stay = solution.variant == Variant::kStay;
-  long long soc = 0;
-  long long makespan = 0;
-  std::vector<std::size_t> finish(inst.size());
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto& p = solution.paths[i];
-    if (p.empty()) throw std::invalid_argument("solution has an empty path");
-    finish[i] = stay ? static_cast<std::size_t>(detail::settle_step(p)) : p.size() - 1;
-    soc += static_cast<long long>(finish[i]);
-    makespan = std::max(makespan, static_cast<long long>(finish[i]));
-  }
-  nlohmann::json metrics = meta.metrics.is_object() ? meta.metrics : nlohmann::json::object();
-  if (!metrics.contains("soc")) metrics["soc"] = soc;
-  if (!metrics.contains("makespan")) metrics["makespan"] = makespan;
-  const nlohmann::json params = meta.params.is_object() ? meta.params : nlohmann::json::object();
-
-  auto xy = [&](std::string& s, Cell c) {
-    const Point p = grid.point(c);
-    fmt::format_to(std::back_inserter(s), "[{},{}]", p.x, p.y);
-  };
-  // One agent per line: compact, yet diffable and greppable.
-  out << "{\"variant\":\"" << to_string(solution.variant) << "\",\"map\":"
-      << nlohmann::json(meta.map_file).dump() << ",\"solver\":" << nlohmann::json(meta.solver).dump()
-      << ",\"solved\":" << (meta.solved ? "true" : "false") << ",\n\"agents\":[\n";
-  std::string s;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    s = fmt::format("{{\"id\":{},\"start\":", i);
-    xy(s, inst.starts[i]);
-    s += ",\"goal\":";
-    xy(s, inst.goals[i]);
-    fmt::format_to(std::back_inserter(s), ",\"finish\":{},\"path\":[", finish[i]);
-    for (std::size_t t = 0; t <= finish[i]; ++t) {
-      if (t > 0) s += ',';
-      xy(s, solution.paths[i][t]);
-    }
-    s += i + 1 < inst.size() ? "]},\n" : "]}\n";
-    out << s;
-  }
-  out << "],\n\"metrics\":" << metrics.dump() << ",\n\"params\":" << params.dump() << "}\n";
-}
-
-}  // namespace tracs
