@@ -22,7 +22,11 @@ struct CommonArgs {
   bool no_tracs = false;
   bool keep_plans = false;
   bool no_figures = false;
-  int threads = 0;
+  int threads = 0;  // 0: the planner's default
+  double rho = tracs::PlanOptions{}.rho;
+  int headway = tracs::PlanOptions{}.headway;
+  int k = tracs::PlanOptions{}.router.k;
+  int radius = tracs::PlanOptions{}.router.radius;
 };
 
 // The command line as typed, for summary.md ("the exact command line that produced it").
@@ -61,8 +65,20 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
   cmd->add_flag("--no-tracs", a.no_tracs, "Run only the peers");
   cmd->add_flag("--keep-plans", a.keep_plans, "Keep every plan file under DIR/plans");
   cmd->add_flag("--no-figures", a.no_figures, "Skip the matplotlib figures");
-  cmd->add_option("--threads", a.threads, "TRACS routing threads (0: library default)")
+  cmd->add_option("--threads", a.threads, "TRACS routing threads (0: planner default)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--rho", a.rho, "TRACS edge occupancy ratio rho, C(e)=max(1,floor(rho*len))")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--headway", a.headway, "TRACS headway Delta (steps)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--k", a.k, "TRACS entry/exit candidates per robot")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--radius", a.radius, "TRACS local search radius")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   time_limit = default_limit;
   cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
       ->check(CLI::PositiveNumber)
@@ -76,7 +92,11 @@ CommonOptions common_options(const CommonArgs& a, double time_limit) {
   o.run_tracs = !a.no_tracs;
   o.keep_plans = a.keep_plans;
   o.time_limit_s = time_limit;
-  o.tracs.threads = a.threads;
+  if (a.threads > 0) o.tracs.options.router.threads = a.threads;
+  o.tracs.options.rho = a.rho;
+  o.tracs.options.headway = a.headway;
+  o.tracs.options.router.k = a.k;
+  o.tracs.options.router.radius = a.radius;
   o.command_line = own_command_line();
   if (!a.no_figures) o.draw = run_plot_script;
   if (!o.run_tracs && o.peers.empty()) {

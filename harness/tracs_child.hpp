@@ -9,14 +9,15 @@
 
 #include "tracs/grid.hpp"
 #include "tracs/instance.hpp"
+#include "tracs/planner.hpp"
 #include "tracs/solution.hpp"
 
 namespace tracs::harness {
 
-// The TRACS settings a benchmark may vary; each is a runs.csv column. Unset values keep the
-// library defaults (the column then shows the default).
+// The TRACS settings of a benchmark: the planner's own options (variant and time limit are
+// set per run). Every option is a runs.csv column, "tracs.<name>".
 struct TracsParams {
-  int threads = 0;  // 0: library default
+  PlanOptions options;
 };
 std::map<std::string, std::string> tracs_param_columns(const TracsParams& p);
 
