@@ -58,6 +58,10 @@ void judge_plan(RunRecord& r, RunResult& out, const BenchInstance& inst, Variant
   r.violations = c.violations;
   if (!c.valid) {
     r.status = c.only_goal_violations ? "partial" : "invalid";
+    if (c.only_goal_violations) {  // collision-free: its traffic counts are meaningful
+      r.cell_visits = c.stats.cell_visits;
+      r.contention_events = c.stats.held_events;
+    }
     r.success_rate = 0.0;  // an invalid plan solves nothing, whatever it claims
     r.message = c.error;
     return;

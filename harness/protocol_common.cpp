@@ -56,10 +56,16 @@ Aggregate aggregate(const std::vector<const RunRecord*>& runs) {
   Aggregate a;
   a.runs = static_cast<int>(runs.size());
   if (runs.empty()) return a;
-  std::vector<double> times;
-  double sr = 0, ms = 0, ft = 0, lb = 0, cv = 0, ce = 0;
+  std::vector<double> times, graph;
+  double sr = 0, ms = 0, ft = 0, lb = 0, cv = 0, ce = 0, goal = 0;
+  int with_goal = 0;
   for (const RunRecord* r : runs) {
     sr += r->success_rate;
+    graph.push_back(r->graph_ms / 1000.0);
+    if (r->robots_at_goal >= 0) {
+      goal += static_cast<double>(r->robots_at_goal);
+      ++with_goal;
+    }
     times.push_back(r->planning_ms / 1000.0);
     a.peak_rss_mb_max = std::max(a.peak_rss_mb_max, r->peak_rss_mb);
     if (r->solved) ++a.solved;
@@ -75,6 +81,9 @@ Aggregate aggregate(const std::vector<const RunRecord*>& runs) {
   std::sort(times.begin(), times.end());
   const std::size_t m = times.size();
   a.planning_s_median = m % 2 ? times[m / 2] : 0.5 * (times[m / 2 - 1] + times[m / 2]);
+  std::sort(graph.begin(), graph.end());
+  a.graph_s_median = m % 2 ? graph[m / 2] : 0.5 * (graph[m / 2 - 1] + graph[m / 2]);
+  if (with_goal > 0) a.at_goal_mean = goal / with_goal;
   if (a.valid > 0) {
     a.makespan_mean = ms / a.valid;
     a.flowtime_mean = ft / a.valid;
@@ -125,7 +134,7 @@ std::string summary_preamble(const std::string& title, const CommonOptions& o) {
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
   return fmt::format(
-      "# {}\n\nCommand: `{}`\n\nMachine: {} {}, {} hardware threads; {}. Times are wall "
+      "# {}\n\nCommand: `{}`\n\nMachine: {}, {} {}, {} hardware threads; {}. Times are wall "
       "clock on a machine that may be shared. Per-run limit: {} s. `valid` is the verdict of "
       "the independent validator on the plan file, for every planner.\n\n",
       title, o.command_line, cpu_model(), u.sysname, u.machine, std::thread::hardware_concurrency(), date,

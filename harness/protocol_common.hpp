@@ -34,6 +34,8 @@ struct Aggregate {
   double cell_visits_mean = -1.0;
   double contention_mean = -1.0;
   double peak_rss_mb_max = 0.0;
+  double at_goal_mean = -1.0;   // robots ending on their goal, valid or not (-1: no plan)
+  double graph_s_median = 0.0;
 };
 Aggregate aggregate(const std::vector<const RunRecord*>& runs);
 

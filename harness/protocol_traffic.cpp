@@ -47,10 +47,11 @@ std::string traffic_summary(const TrafficOptions& o, const std::string& label,
       "way for every planner. *Scheduler holds*: TRACS's own count of robots its scheduler held "
       "(SPEC §2), when the planner reports one. Per-cell counts are in `traffic_cells.csv`.\n\n",
       o.seed, to_string(o.variant));
-  md += md_header({"Planner", "Status", "Valid", "SR", "Time (s)", "Makespan", "Flowtime",
-                   "Cell visits", "Contention events", "Scheduler holds"});
+  md += md_header({"Planner", "Status", "Valid", "SR", "At goal", "Time (s)", "Makespan",
+                   "Flowtime", "Cell visits", "Contention events", "Scheduler holds"});
   for (const auto& r : runs) {
     md += md_row({r.planner, r.status, r.valid ? "yes" : "no", fmt_pct(r.success_rate),
+                  fmt::format("{}/{}", r.robots_at_goal, r.n),
                   fmt_num(r.planning_ms / 1000.0, 2), fmt_num(static_cast<double>(r.makespan), 0),
                   fmt_num(static_cast<double>(r.flowtime), 0),
                   fmt_num(static_cast<double>(r.cell_visits), 0),
@@ -78,8 +79,13 @@ int run_traffic(const TrafficOptions& o) {
   for (const auto& p : planners) {
     if (!p.is_tracs() && o.variant != Variant::kStay) continue;
     RunResult res = session.run(p, inst, o.variant, settings);
-    // Heatmaps only for plans the validator accepted: an invalid plan's traffic is not traffic.
-    if (res.record.valid && res.stats) cells.push_back({p.name, *res.stats});
+    // Heatmaps for collision-free plans only: valid ones, and partial ones (invalid solely
+    // because some robots end off their goals; the row says so). A plan with collisions has no
+    // traffic worth drawing.
+    const bool collision_free = res.record.valid || res.record.status == "partial";
+    if (collision_free && res.stats) {
+      cells.push_back({p.name + (res.record.valid ? "" : " (partial)"), *res.stats});
+    }
     if (p.is_tracs() && !res.record.solved) tracs_ok = false;
     runs.push_back(res.record);
   }

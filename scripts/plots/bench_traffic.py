@@ -41,7 +41,7 @@ def main(map_file, cells_csv, runs_csv, out_png):
             vmax = grid.max()
             im = ax.imshow(masked, cmap=cmap, interpolation="nearest",
                            norm=LogNorm(vmin=1, vmax=vmax) if vmax > 1 else None)
-            t = totals.get(p, {})
+            t = totals.get(p.split(" (")[0], {})
             total = t.get("cell_visits" if key == "visits" else "contention_events", "")
             ax.set_title(f"{p}: {title}\ntotal {total}", fontsize=9)
             ax.set_xlabel("x (column)")
