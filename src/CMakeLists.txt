@@ -2,8 +2,8 @@
 add_library(tracs
   aisles.cpp
   atomic_file.cpp
-  cell_search.cpp
   connectivity_repair.cpp
+  cell_search.cpp
   edge_scheduler.cpp
   goal_avoidance.cpp
   graph_builder.cpp

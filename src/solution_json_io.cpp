@@ -112,6 +112,8 @@ class JsonReader {
     f.starts.assign(n, Point{});
     f.goals.assign(n, Point{});
     std::vector<bool> seen(n, false);
+    bool all_starts = true;
+    bool all_goals = true;
     for (std::size_t k = 0; k < n; ++k) {
       const JsonPath at{"agents", std::to_string(k)};
       const json& a = agents[k];
@@ -126,6 +128,8 @@ class JsonReader {
       }
       if (seen[id]) fail({"agents", std::to_string(k), "id"}, fmt::format("id {} given twice", id));
       seen[id] = true;
+      all_starts = all_starts && a.contains("start");
+      all_goals = all_goals && a.contains("goal");
       if (a.contains("start")) f.starts[id] = point(a["start"], {"agents", std::to_string(k), "start"});
       if (a.contains("goal")) f.goals[id] = point(a["goal"], {"agents", std::to_string(k), "goal"});
       if (!a.contains("path")) fail(at, "agent has no \"path\"");
@@ -139,6 +143,9 @@ class JsonReader {
         }
       }
     }
+    // Claims are all or nothing: a partial list would read as (0,0) for the rest.
+    if (!all_starts) f.starts.clear();
+    if (!all_goals) f.goals.clear();
   }
 
   const std::string& text_;
@@ -160,8 +167,14 @@ SolutionFile parse_solution_json(const std::string& text, const std::string& nam
     const std::size_t colon = what.find(": ", what.find("column"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(name, line, "invalid JSON: " + what);
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large (fuzzing)
+    throw InputError(name, 0, std::string("invalid JSON: ") + e.what());
   }
-  return JsonReader(text, name, grid).read(root);
+  try {
+    return JsonReader(text, name, grid).read(root);
+  } catch (const json::exception& e) {  // a value of the wrong type deep in the document
+    throw InputError(name, 0, std::string("unexpected JSON content: ") + e.what());
+  }
 }
 
 }  // namespace tracs::detail
