@@ -153,7 +153,9 @@ void add_path_quality_bench(CLI::App& bench, Runner& run) {
   cmd->add_option("--pairs", args->pairs, "Start-goal pairs per distance bucket")
       ->capture_default_str()
       ->check(CLI::Range(1, 1'000'000));
-  cmd->add_option("--seed", args->seed, "Seed of the pair sampling")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the pair sampling")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("-k", args->router.k, "Entry / exit candidates per robot")
       ->capture_default_str()

@@ -170,7 +170,9 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
         ->capture_default_str();
     cmd->add_option("--max-n", o->max_n, "Stop doubling above this N (0: no cap)")
         ->capture_default_str();
-    cmd->add_option("--seed", o->seed, "Instance seed")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Instance seed")
+        ->check(unsigned_integer())
+        ->capture_default_str();
     cmd->add_option("--variant", *variant, "At-goal variant")
         ->check(CLI::IsMember({"stay", "vanish"}))
         ->capture_default_str();
@@ -194,7 +196,9 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
     add_common(cmd, *a, *limit, 600.0, "--time-limit");
     add_map_choice(cmd, o->map, *map_file);
     cmd->add_option("--n", o->n, "Fleet size")->check(CLI::PositiveNumber)->capture_default_str();
-    cmd->add_option("--seed", o->seed, "Instance seed")->capture_default_str();
+    cmd->add_option("--seed", o->seed, "Instance seed")
+        ->check(unsigned_integer())
+        ->capture_default_str();
     cmd->add_option("--variant", *variant, "At-goal variant")
         ->check(CLI::IsMember({"stay", "vanish"}))
         ->capture_default_str();

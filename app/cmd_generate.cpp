@@ -119,8 +119,13 @@ void add_scen(CLI::App& gen, Runner& run) {
   CLI::App* cmd = gen.add_subcommand(
       "scen", "Write a random MovingAI .scen: distinct free starts and goals in the largest region");
   cmd->add_option("--map", a->map, "MovingAI .map file")->required();
-  cmd->add_option("-n,--agents", a->n, "number of robots")->required()->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", a->seed, "random seed (same seed, same scen)")->capture_default_str();
+  cmd->add_option("-n,--agents", a->n, "number of robots")
+      ->required()
+      ->check(unsigned_integer())
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", a->seed, "random seed (same seed, same scen)")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   cmd->add_option("-o,--output", a->out, "output .scen file")->required();
   cmd->callback([a, &run] { run = [a] { return run_generate_scen(*a); }; });
 }

@@ -2,6 +2,7 @@
 // 1 not solved within the limits, 2 bad input.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "tracs/planner.hpp"
 #include "tracs/scen_io.hpp"
 #include "tracs/solution_io.hpp"
+#include "tracs/termination.hpp"
 
 namespace tracs::cli {
 
@@ -33,7 +35,26 @@ struct PlanArgs {
   std::string json_out;
 };
 
+// The status line when the deadline passed before solve() could start.
+int time_limit_before_planning(const PlanArgs& args, const char* phase,
+                               std::chrono::steady_clock::time_point start) {
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::cout << fmt::format("not solved (time_limit) at-goal={} planning_ms=0.0 elapsed_ms={:.1f}\n",
+                           args.at_goal, ms);
+  std::cerr << fmt::format("time_limit: {} s passed during {} ({:.0f} ms after the start); no plan "
+                           "written\n",
+                           args.options.time_limit_s, phase, ms);
+  return kExitFailed;
+}
+
 int run_plan(PlanArgs& args) {
+  // --time-limit covers the whole command up to the answer: loading, graph construction,
+  // planning and validation. Writing the plan files afterwards is not cut short (an 85 MB
+  // JSON plan of 20,000 robots takes about 0.7 s).
+  const auto start = std::chrono::steady_clock::now();
+  args.options.clock_start = start;
+  const Termination deadline(args.options.time_limit_s, 0, start);
   const Grid grid = read_map(args.map);
   Instance inst;
   if (!args.scen.empty()) {
@@ -50,15 +71,20 @@ int run_plan(PlanArgs& args) {
     return kExitBadInput;
   }
   args.options.variant = *parse_variant(args.at_goal);
-  const BuiltGraph built = build_routing_graph(grid);
+  if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
+  const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
+  if (built.report.interrupted) {
+    return time_limit_before_planning(args, "the routing-graph construction", start);
+  }
   const PlanResult res = solve(built, inst, args.options);
   const PlanMetrics& m = res.metrics;
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} graph_ms={:.1f}\n",
+      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(),
-      m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms);
+      m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms,
+      m.peak_rss_mb);
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
   meta.map_file = std::filesystem::path(args.map).filename().string();
@@ -68,7 +94,11 @@ int run_plan(PlanArgs& args) {
   meta.metrics = metrics_to_json(m);
   meta.params = options_to_json(args.options);
   meta.params["status"] = std::string(to_string(res.status));
-  if (!args.text_out.empty()) {
+  if (res.solution.paths.size() != inst.size()) {
+    if (!args.text_out.empty() || !args.json_out.empty()) {
+      std::cerr << "no plan written: the planner stopped before scheduling\n";
+    }
+  } else if (!args.text_out.empty()) {
     if (args.options.variant != Variant::kStay) {
       std::cerr << "warning: -o writes the text format of stay plans only; use --json for vanish\n";
     } else {
@@ -77,7 +107,7 @@ int run_plan(PlanArgs& args) {
       });
     }
   }
-  if (!args.json_out.empty()) {
+  if (!args.json_out.empty() && res.solution.paths.size() == inst.size()) {
     write_file_atomic(args.json_out, [&](std::ostream& out) {
       write_solution_json(out, grid, inst, res.solution, meta);
     });
@@ -93,27 +123,34 @@ void add_plan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--map", args->map, "MovingAI .map file")->required();
   auto* scen = cmd->add_option("--scen", args->scen, "MovingAI .scen file (first N rows)");
   cmd->add_option("-N,--agents", args->n, "number of robots taken from the scen")
+      ->check(unsigned_integer())
       ->check(CLI::PositiveNumber);
   auto* rnd = cmd->add_option("--random", args->random, "n robots with random distinct starts/goals")
+                  ->check(unsigned_integer())
                   ->check(CLI::PositiveNumber);
   scen->excludes(rnd);
-  cmd->add_option("--seed", args->seed, "seed of --random")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of --random")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   cmd->add_option("--at-goal", args->at_goal, "stay (occupy the goal) or vanish (leave the floor)")
       ->check(CLI::IsMember({"stay", "vanish"}))
       ->capture_default_str();
   cmd->add_option("--rho", args->options.rho, "edge capacity ratio in (0,1]: C(e)=max(1,floor(rho*l(e)))")
+      ->check(finite_number())
       ->check(CLI::Range(1e-9, 1.0))
       ->capture_default_str();
   cmd->add_option("--headway", args->options.headway, "steps between two entries to one edge")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 1'000'000))
       ->capture_default_str();
   cmd->add_option("-k", args->options.router.k, "entry/exit candidates per robot")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   cmd->add_option("--threads", args->options.router.threads, "routing threads")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  cmd->add_option("--time-limit", args->options.time_limit_s, "seconds for routing + scheduling")
+  cmd->add_option("--time-limit", args->options.time_limit_s,
+                  "wall-clock seconds from the start: loading, graph, planning, validation")
+      ->check(finite_number())
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");

@@ -21,6 +21,7 @@ add_library(tracs
   local_access.cpp
   map_io.cpp
   path_quality.cpp
+  peak_memory.cpp
   plan_metrics.cpp
   planner.cpp
   routing_graph.cpp

@@ -20,8 +20,9 @@ struct Link {
 class Repair {
  public:
   Repair(const Grid& grid, LaneMap& lanes, std::vector<std::uint8_t>& two_way,
-         std::vector<std::uint8_t>& mask, std::int32_t free_components)
-      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components) {
+         std::vector<std::uint8_t>& mask, std::int32_t free_components, const Termination* stop)
+      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components),
+        stop_(stop) {
     // Members of each corner group, grouped by representative (CSR).
     const std::size_t n = lanes_.lanes.size();
     group_begin_.assign(n + 1, 0);
@@ -37,7 +38,7 @@ class Repair {
   StrongComponents run(StrongComponents scc, const GraphOptions& options, GraphReport& report) {
     scc = flip_lanes(std::move(scc), options.max_flip_trials, report);
     scc = add_two_way(std::move(scc), options.two_way_rounds, report);
-    for (int pass = 0; pass < 2 && !connected(scc); ++pass) {
+    for (int pass = 0; pass < 2 && !connected(scc) && !time_up(); ++pass) {
       scc = connect_from_roots(std::move(scc), report);
     }
     return scc;
@@ -45,6 +46,9 @@ class Repair {
 
  private:
   bool connected(const StrongComponents& scc) const { return scc.count <= regions_; }
+  // Checked before every SCC pass (the costly step): an interrupted repair leaves the map
+  // not strongly connected, and the builder reports the interruption.
+  bool time_up() const { return stop_ != nullptr && stop_->time_up(); }
 
   std::int32_t lane_of(const Link& l) const {
     const Cell c = l.from;
@@ -77,6 +81,7 @@ class Repair {
   std::vector<std::uint8_t>& two_way_;
   std::vector<std::uint8_t>& mask_;
   std::int32_t regions_;
+  const Termination* stop_;
   std::vector<std::int32_t> group_begin_;
   std::vector<std::int32_t> group_members_;
 };
@@ -174,12 +179,12 @@ StrongComponents Repair::flip_lanes(StrongComponents scc, int budget, GraphRepor
   // straight to the two-way stages.
   constexpr std::size_t kSmallMap = 1 << 16;
   std::vector<std::uint8_t> tried(lanes_.lanes.size(), 0);
-  while (!connected(scc) && budget > 0 &&
+  while (!connected(scc) && budget > 0 && !time_up() &&
          (grid_.size() <= kSmallMap || scc.count - regions_ <= budget)) {
     bool accepted = false;
     for (const Link& link : boundary_links(scc, 64, false)) {
       const std::int32_t group = lanes_.group[lane_of(link)];
-      if (tried[group] || budget <= 0) continue;
+      if (tried[group] || budget <= 0 || time_up()) continue;
       tried[group] = 1;
       --budget;
       flip_group(group);
@@ -202,7 +207,7 @@ StrongComponents Repair::add_two_way(StrongComponents scc, int rounds, GraphRepo
   // the sink then reaches that link's component, which already reached it, so they merge and
   // the component count drops every round. A chain of k components needs k rounds, hence
   // the bound and the global finish after it.
-  for (int round = 0; round < rounds && !connected(scc); ++round) {
+  for (int round = 0; round < rounds && !connected(scc) && !time_up(); ++round) {
     const std::vector<Link> links = boundary_links(scc, 8, true);
     std::vector<std::uint8_t> done(static_cast<std::size_t>(scc.count), 0);
     std::size_t i = 0;
@@ -302,8 +307,8 @@ StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes,
                                      std::vector<std::uint8_t>& two_way,
                                      std::vector<std::uint8_t>& mask, std::int32_t regions,
                                      StrongComponents scc, const GraphOptions& options,
-                                     GraphReport& report) {
-  return Repair(grid, lanes, two_way, mask, regions).run(std::move(scc), options, report);
+                                     GraphReport& report, const Termination* stop) {
+  return Repair(grid, lanes, two_way, mask, regions, stop).run(std::move(scc), options, report);
 }
 
 }  // namespace tracs::detail

@@ -7,6 +7,7 @@
 #include "lanes.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/grid_connectivity.hpp"
+#include "tracs/termination.hpp"
 
 namespace tracs::detail {
 
@@ -18,11 +19,12 @@ namespace tracs::detail {
 // the lane pieces of the against-direction links on the BFS trees made two-way. Two-way
 // pieces end at crossings, so their inner cells form the RoutingGraph's two-way segments.
 // `two_way` (per cell, moves that must stay two-way) grows with the repairs. Updates the
-// repair counters of `report` and returns the final components.
+// repair counters of `report` and returns the final components. With `stop`, it gives up
+// (returning components that may still be several) once the deadline has passed.
 StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes,
                                      std::vector<std::uint8_t>& two_way,
                                      std::vector<std::uint8_t>& mask, std::int32_t regions,
                                      StrongComponents scc, const GraphOptions& options,
-                                     GraphReport& report);
+                                     GraphReport& report, const Termination* stop = nullptr);
 
 }  // namespace tracs::detail

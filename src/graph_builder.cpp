@@ -54,23 +54,42 @@ void fill_report(const Grid& grid, const BuiltGraph& built, GraphReport& r) {
 }  // namespace
 
 BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
+  return build_routing_graph(grid, options, nullptr);
+}
+
+BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
+                               const Termination* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   BuiltGraph built;
   GraphReport& report = built.report;
+  // Each stage is one or a few linear passes over the cells; the deadline is checked between
+  // them (and inside the repair, before each SCC pass).
+  auto interrupted = [&] {
+    if (stop == nullptr || !stop->time_up()) return false;
+    report.interrupted = true;
+    report.build_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+  };
   detail::LaneMap lanes = detail::find_lanes(grid);
+  if (interrupted()) return built;
   std::int32_t regions = 0;
   std::vector<std::uint8_t> two_way = bridge_moves(grid, &regions);
+  if (interrupted()) return built;
   report.corner_conflicts = detail::assign_directions(grid, lanes, two_way, options.corner_rule);
   report.bridge_links = count_bits(two_way) / 2;
   std::vector<std::uint8_t> mask(grid.size(), 0);
   for (std::size_t id = 0; id < lanes.lanes.size(); ++id) {
     detail::orient_lane(grid, lanes, static_cast<std::int32_t>(id), two_way, mask);
   }
+  if (interrupted()) return built;
   StrongComponents scc = strong_components(grid, mask);
+  if (interrupted()) return built;
   if (options.repair && scc.count > regions) {
     const std::vector<std::uint8_t> before = mask;
     scc = detail::repair_connectivity(grid, lanes, two_way, mask, regions, std::move(scc), options,
-                                      report);
+                                      report, stop);
+    if (interrupted()) return built;
     for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
       if (mask[c] != before[c]) report.repaired_cells.push_back(c);
     }
@@ -80,7 +99,9 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   report.free_components = regions;
   report.strongly_connected = scc.count == regions;
   built.aisles = detail::find_aisles(grid, lanes, mask, options);
+  if (interrupted()) return built;
   built.graph = RoutingGraph::from_moves(grid, std::move(mask));
+  if (interrupted()) return built;
   built.h_lane_of = std::move(lanes.h_lane);
   built.v_lane_of = std::move(lanes.v_lane);
   fill_report(grid, built, report);

@@ -1,6 +1,7 @@
 #include "tracs/grid_search.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace tracs {
 
@@ -22,6 +23,55 @@ std::vector<std::int32_t> bfs_distances(const Grid& grid, Cell source) {
     }
   }
   return dist;
+}
+
+GridDistance::GridDistance(const Grid& grid)
+    : grid_(&grid), g_(grid.size(), 0), seen_(grid.size(), 0) {}
+
+std::int32_t GridDistance::operator()(Cell a, Cell b) {
+  const Grid& grid = *grid_;
+  if (!grid.is_free(a) || !grid.is_free(b)) return kUnreachable;
+  if (a == b) return 0;
+  if (++stamp_ == 0) {  // wrapped: old stamps could collide
+    std::fill(seen_.begin(), seen_.end(), 0);
+    stamp_ = 1;
+  }
+  const Point pb = grid.point(b);
+  auto h = [&](Cell c) {
+    const Point p = grid.point(c);
+    return std::abs(p.x - pb.x) + std::abs(p.y - pb.y);
+  };
+  // Lowest f first; on ties the larger g (the search runs straight at the goal instead of
+  // filling the whole rectangle of equally short paths). Lazy deletion of stale entries.
+  auto later = [](const Entry& x, const Entry& y) {
+    return x.f != y.f ? x.f > y.f : x.g < y.g;
+  };
+  heap_.clear();
+  auto push = [&](Cell c, std::int32_t g) {
+    heap_.push_back({g + h(c), g, c});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  };
+  seen_[a] = stamp_;
+  g_[a] = 0;
+  push(a, 0);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const Entry top = heap_.back();
+    heap_.pop_back();
+    const Cell c = top.cell;
+    if (top.g != g_[c]) continue;  // stale
+    if (c == b) return g_[c];
+    for (Move m : kMoves) {
+      const Cell n = grid.step(c, m);
+      if (n == kNoCell) continue;
+      const std::int32_t g = g_[c] + 1;
+      if (seen_[n] == stamp_ && g_[n] <= g) continue;
+      seen_[n] = stamp_;
+      g_[n] = g;
+      push(n, g);
+    }
+  }
+  return kUnreachable;
 }
 
 std::int32_t Components::largest() const {

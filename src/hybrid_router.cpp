@@ -167,7 +167,8 @@ std::vector<Cell> HybridRouter::route(Cell start, Cell goal) {
 }
 
 std::vector<std::vector<Cell>> HybridRouter::route_all(const std::vector<Cell>& starts,
-                                                       const std::vector<Cell>& goals) {
+                                                       const std::vector<Cell>& goals,
+                                                       const Termination* stop) {
   if (starts.size() != goals.size()) {
     throw std::invalid_argument("HybridRouter::route_all: starts and goals differ in size");
   }
@@ -178,7 +179,13 @@ std::vector<std::vector<Cell>> HybridRouter::route_all(const std::vector<Cell>& 
     RouterStats st;
     for (std::size_t b = next.fetch_add(kChunk); b < starts.size(); b = next.fetch_add(kChunk)) {
       const std::size_t e = std::min(starts.size(), b + kChunk);
-      for (std::size_t i = b; i < e; ++i) routes[i] = route_with(ws, starts[i], goals[i], st);
+      for (std::size_t i = b; i < e; ++i) {
+        if (stop != nullptr && stop->time_up()) {
+          next = starts.size();  // the other workers stop at their next chunk
+          break;
+        }
+        routes[i] = route_with(ws, starts[i], goals[i], st);
+      }
     }
     expansions_ += st.expansions;
     hits_ += st.cache_hits;

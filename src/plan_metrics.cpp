@@ -7,13 +7,20 @@
 
 namespace tracs {
 
-void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res) {
+void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const Termination& stop) {
   PlanMetrics& m = res.metrics;
   const std::size_t n = inst.size();
   std::size_t done = 0;
   std::array<std::vector<double>, kPathQualityBuckets.size()> ratios;
+  GridDistance distance(grid);
+  bool distances = true;  // false once the deadline has passed: no more searches
   for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t d = bfs_distances(grid, inst.starts[i])[inst.goals[i]];
+    if (distances && (i % 64) == 0 && stop.time_up()) {
+      distances = false;
+      m.distances_complete = false;
+      m.lower_bound = -1;
+    }
+    const std::int32_t d = distances ? distance(inst.starts[i], inst.goals[i]) : kUnreachable;
     if (d > 0) m.lower_bound += d;
     const bool finished = i < res.finish.size() && res.finish[i] >= 0;
     if (i >= res.solution.paths.size()) continue;
@@ -26,7 +33,7 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res) {
     m.flowtime += res.finish[i];
     m.makespan = std::max(m.makespan, res.finish[i]);
     const int b = bucket_of(d);
-    if (b >= 0) ratios[b].push_back(static_cast<double>(moves) / d);
+    if (b >= 0 && d > 0) ratios[b].push_back(static_cast<double>(moves) / d);
   }
   m.success_rate = n == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(n);
   m.contention_events = m.scheduler.contention_events;
@@ -58,6 +65,8 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
   j["cell_visits"] = m.cell_visits;
   j["contention_events"] = m.contention_events;
   j["lower_bound"] = m.lower_bound;
+  j["distances_complete"] = m.distances_complete;
+  j["peak_rss_mb"] = m.peak_rss_mb;
   j["flowtime_over_lower_bound"] =
       m.lower_bound > 0 ? static_cast<double>(m.flowtime) / static_cast<double>(m.lower_bound) : 0.0;
   j["route_length"] = m.route_length;

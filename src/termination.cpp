@@ -16,7 +16,10 @@ std::string_view to_string(PlanStatus s) {
 
 Termination::Termination(double time_limit_s, std::int64_t max_steps, Clock::time_point start)
     : max_steps_(max_steps) {
-  if (time_limit_s > 0) {
+  // Beyond ~30 years the deadline would overflow the clock's 64-bit count (undefined
+  // behaviour in the conversion); such a limit, like NaN or <= 0, means none.
+  constexpr double kMaxLimit = 1e9;
+  if (time_limit_s > 0 && time_limit_s <= kMaxLimit) {
     deadline_ = start + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(time_limit_s));
   }
@@ -24,7 +27,7 @@ Termination::Termination(double time_limit_s, std::int64_t max_steps, Clock::tim
 
 std::optional<PlanStatus> Termination::check(std::int64_t step) const {
   if (max_steps_ > 0 && step >= max_steps_) return PlanStatus::kStepLimit;
-  if (deadline_ && Clock::now() >= *deadline_) return PlanStatus::kTimeLimit;
+  if (time_up()) return PlanStatus::kTimeLimit;
   return std::nullopt;
 }
 

@@ -17,6 +17,7 @@
 
 #include "tracs/grid.hpp"
 #include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
 
 namespace tracs {
 
@@ -74,6 +75,9 @@ struct GraphReport {
   int two_way_repairs = 0;     // lane pieces made two-way by the repair
   std::vector<Cell> repaired_cells;  // cells whose moves the repair changed, ascending
   double build_ms = 0.0;
+  // The deadline of build_routing_graph's `stop` passed before the graph was complete: the
+  // BuiltGraph holds no usable graph.
+  bool interrupted = false;
 };
 
 struct BuiltGraph {
@@ -86,5 +90,9 @@ struct BuiltGraph {
 };
 
 BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options = {});
+// The same under a deadline: checked between the stages (each a few linear passes over the
+// cells) and inside the connectivity repair; report.interrupted says it passed.
+BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
+                               const Termination* stop);
 
 }  // namespace tracs

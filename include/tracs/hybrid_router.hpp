@@ -21,6 +21,7 @@
 
 #include "tracs/grid.hpp"
 #include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
 
 namespace tracs {
 
@@ -54,8 +55,11 @@ class HybridRouter {
   // one call at a time per router (route_all parallelises inside).
   std::vector<Cell> route(Cell start, Cell goal);
   // All robots, in parallel on options.threads threads; identical for any thread count.
+  // With `stop`, every worker checks its deadline before each robot and, once it has passed,
+  // leaves the remaining routes empty (the caller sees stop->time_up() and gives up).
   std::vector<std::vector<Cell>> route_all(const std::vector<Cell>& starts,
-                                           const std::vector<Cell>& goals);
+                                           const std::vector<Cell>& goals,
+                                           const Termination* stop = nullptr);
 
   RouterStats stats() const;
   void reset_stats();

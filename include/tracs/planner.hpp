@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,7 +33,11 @@ struct PlanOptions {
     r.use_table = false;
     return r;
   }();
-  double time_limit_s = 60;  // wall clock for routing + scheduling (<= 0: none)
+  // Wall clock for the whole of solve(): routing, scheduling, metrics and validation (<= 0:
+  // none), counted from `clock_start` when given (the CLI passes its own start, so that
+  // loading and graph construction count too), else from the call.
+  double time_limit_s = 60;
+  std::optional<std::chrono::steady_clock::time_point> clock_start;
   std::int64_t max_steps = 0;  // hard step limit (0: automatic, 64 x (width + height) + 1000)
   bool avoid_goals = true;   // stay: refine routes away from goals parked before they pass
   GoalAvoidOptions goal_avoid;
@@ -63,6 +69,10 @@ struct PlanMetrics {
   ScheduleStats scheduler;        // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
   bool validated = false;         // the validator ran and found the plan valid
+  // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
+  // quality covers only the robots measured until then.
+  bool distances_complete = true;
+  double peak_rss_mb = 0;         // the process's peak resident set at the end (getrusage)
 };
 
 struct PlanResult {
@@ -74,6 +84,9 @@ struct PlanResult {
 };
 
 // Plans `inst` on a built graph (graph_ms taken from its report) or a bare RoutingGraph.
+// Every phase polls the deadline: routing before each robot, goal refinement and scheduling
+// before they start (the scheduler also before every step), the metrics every 64 robots, and
+// validation before it starts; a passed deadline gives kTimeLimit and says in which phase.
 PlanResult solve(const BuiltGraph& built, const Instance& inst, const PlanOptions& options);
 PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options);
 

@@ -1,5 +1,7 @@
-// A termination condition checked once per scheduling step, in the style of OMPL's
-// PlannerTerminationCondition: a wall-clock deadline and a hard step limit.
+// A termination condition in the style of OMPL's PlannerTerminationCondition: a wall-clock
+// deadline and a hard step limit. The scheduler checks it once per step; every other phase of
+// a run (graph construction, routing, metrics, validation, writing) polls time_up() at a
+// bounded interval so that --time-limit holds for the whole run.
 #pragma once
 
 #include <chrono>
@@ -13,12 +15,16 @@ namespace tracs {
 class Termination {
  public:
   using Clock = std::chrono::steady_clock;
-  // time_limit_s <= 0 means no deadline; max_steps <= 0 means no step limit.
+  // time_limit_s <= 0 (or NaN, or above 1e9 s) means no deadline; max_steps <= 0 means no
+  // step limit.
   Termination(double time_limit_s, std::int64_t max_steps, Clock::time_point start = Clock::now());
 
   // Why the run must stop before step `step`, or nothing when it may go on.
   std::optional<PlanStatus> check(std::int64_t step) const;
+  // The deadline has passed (thread-safe: reads the clock only).
+  bool time_up() const { return deadline_ && Clock::now() >= *deadline_; }
   std::int64_t max_steps() const { return max_steps_; }
+  std::optional<Clock::time_point> deadline() const { return deadline_; }
 
  private:
   std::optional<Clock::time_point> deadline_;
