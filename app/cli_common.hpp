@@ -56,5 +56,7 @@ void add_bench_commands(CLI::App& app, Runner& run);
 void add_path_quality_bench(CLI::App& bench, Runner& run);
 // fixed-scene, budget, traffic, movingai (cmd_bench_protocols.cpp).
 void add_bench_protocol_commands(CLI::App& bench, Runner& run);
+// stress: random instances through plan + validate (cmd_bench_stress.cpp).
+void add_stress_bench(CLI::App& bench, Runner& run);
 
 }  // namespace tracs::cli

@@ -9,6 +9,7 @@ void add_bench_commands(CLI::App& app, Runner& run) {
   bench->require_subcommand(1);
   add_path_quality_bench(*bench, run);
   add_bench_protocol_commands(*bench, run);
+  add_stress_bench(*bench, run);
 }
 
 }  // namespace tracs::cli

@@ -17,6 +17,7 @@ add_library(tracs_bench_harness STATIC
   protocol_traffic.cpp
   run_record.cpp
   run_session.cpp
+  stress.cpp
   tracs_child.cpp
 )
 target_include_directories(tracs_bench_harness PUBLIC ${PROJECT_SOURCE_DIR})

@@ -151,6 +151,28 @@ TEST(Limits, ExpiredDeadlineStopsRoutingAndSolve) {
   EXPECT_TRUE(res.solution.paths.empty());
 }
 
+// A deadline that passes while 4 threads route: every route made is whole and valid, the rest
+// are empty, and (under TSan, in CI) the workers' shared stop flag is race-free.
+TEST(Limits, ThreadedRoutingStopsAtTheDeadline) {
+  const Grid grid = read_map(kData + "/warehouse-20-40-10-2-1.map");
+  const BuiltGraph built = build_routing_graph(grid);
+  const Instance inst = random_instance(grid, 3000, 8);
+  HybridRouter router(built.graph, RouterOptions{.threads = 4, .use_table = false});
+  const Termination soon(0.02, 0);
+  const auto routes = router.route_all(inst.starts, inst.goals, &soon);
+  ASSERT_EQ(routes.size(), inst.size());
+  std::size_t made = 0;
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    if (routes[i].empty()) continue;
+    ++made;
+    EXPECT_EQ(routes[i].front(), inst.starts[i]);
+    EXPECT_EQ(routes[i].back(), inst.goals[i]);
+    for (std::size_t t = 1; t < routes[i].size(); ++t) {
+      ASSERT_TRUE(built.graph.allows(routes[i][t - 1], routes[i][t]));
+    }
+  }
+}
+
 TEST(Limits, CliTimeLimitEndsWithExitOneAndAStatusLine) {
   test::TempDir dir("limits-tl");
   const std::string js = dir.path("p.json");

@@ -1,0 +1,91 @@
+// The CI-sized stress run (issue 6): random warehouses x fleets x parameters through plan +
+// the independent validator in forked children. No invalid plan, no crash, no hang; unsolved
+// runs are allowed but counted. 200 runs in the release builds (about 3 s), 40 under the
+// sanitizers; TRACS_STRESS_COUNT overrides.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+#include <string>
+
+#include "cli_run.hpp"
+#include "harness/csv_writer.hpp"
+#include "harness/stress.hpp"
+#include "tracs/grid_search.hpp"
+
+namespace tracs {
+namespace {
+
+std::size_t stress_count() {
+  if (const char* env = std::getenv("TRACS_STRESS_COUNT")) return std::strtoull(env, nullptr, 10);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return 40;
+#else
+  return 200;
+#endif
+}
+
+TEST(Stress, CasesAreSeededAndWithinTheirRanges) {
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    const harness::StressCase c = harness::stress_case(seed);
+    const harness::StressCase again = harness::stress_case(seed);
+    EXPECT_EQ(c.n, again.n);
+    EXPECT_EQ(c.options.rho, again.options.rho);
+    EXPECT_EQ(c.layout.block_rows, again.layout.block_rows);
+    const Components comp = connected_components(generate_warehouse(c.layout));
+    const auto region = static_cast<std::size_t>(comp.size[comp.largest()]);
+    EXPECT_GE(c.n, 1u);
+    EXPECT_LE(c.n, std::max<std::size_t>(1, region * 3 / 10)) << seed;
+    EXPECT_GE(c.options.rho, 0.1);
+    EXPECT_LE(c.options.rho, 1.0);
+    EXPECT_LE(c.options.headway, 3);
+    EXPECT_GE(c.options.router.k, 1);
+    EXPECT_LE(c.options.router.k, 6);
+  }
+}
+
+TEST(Stress, EveryPlanValidNoCrashNoHangUnsolvedCounted) {
+  test::TempDir dir("stress");
+  harness::StressOptions o;
+  o.out_dir = dir.path("out");
+  o.count = stress_count();
+  o.seed = 1;
+  o.time_limit_s = 20;  // a run killed at 22 s counts as hung
+  o.progress = false;
+  const harness::StressSummary s = harness::run_stress(o);
+  EXPECT_EQ(s.runs, o.count);
+  EXPECT_EQ(s.invalid, 0u);
+  EXPECT_EQ(s.crashed, 0u);
+  EXPECT_EQ(s.hung, 0u);
+  EXPECT_EQ(s.errors, 0u);
+  EXPECT_TRUE(s.failed_seeds.empty());
+  EXPECT_EQ(s.solved + s.unsolved, o.count);
+  EXPECT_EQ(s.unsolved_seeds.size(), s.unsolved);
+  EXPECT_GT(s.solved, o.count / 2);  // most small instances are solved
+
+  // The CSV has one row per run, each judged by the validator.
+  const harness::CsvTable t = harness::read_csv(dir.path("out") + "/stress.csv");
+  ASSERT_EQ(t.rows.size(), o.count);
+  const int outcome = t.column("outcome");
+  const int seed = t.column("seed");
+  ASSERT_GE(outcome, 0);
+  std::set<std::string> unsolved;
+  for (const auto& row : t.rows) {
+    EXPECT_TRUE(row[outcome] == "solved" || row[outcome] == "unsolved") << row[seed];
+    if (row[outcome] == "unsolved") unsolved.insert(row[seed]);
+  }
+  EXPECT_EQ(unsolved.size(), s.unsolved);
+  for (std::uint64_t u : s.unsolved_seeds) EXPECT_TRUE(unsolved.count(std::to_string(u)));
+  EXPECT_TRUE(std::filesystem::exists(dir.path("out") + "/summary.md"));
+}
+
+TEST(Stress, CliRunsAndReportsCounts) {
+  test::TempDir dir("stress-cli");
+  const auto r = test::run_cli("bench stress --count 5 --seed 7 --out " + dir.path("o"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("stress: 5 runs: solved "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("invalid 0 crashed 0 hung 0"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tracs
