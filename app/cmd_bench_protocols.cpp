@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <functional>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -68,6 +69,7 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
   cmd->add_option("--threads", a.threads, "TRACS routing threads (0: planner default)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--rho", a.rho, "TRACS edge occupancy ratio rho, C(e)=max(1,floor(rho*len))")
+      ->check(finite_number())
       ->check(CLI::Range(0.01, 1.0))
       ->capture_default_str();
   cmd->add_option("--headway", a.headway, "TRACS headway Delta (steps)")
@@ -81,6 +83,7 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
       ->capture_default_str();
   time_limit = default_limit;
   cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
+      ->check(finite_number())
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -119,124 +122,130 @@ std::vector<Variant> variants_of(const std::string& v) {
   return {*parse_variant(v)};
 }
 
+// What the protocol subcommands share: --out and the TRACS/peer options, a per-run limit,
+// optionally --preset/--map and --variant. `own` adds the protocol's options; `start` runs it
+// once the common options are filled in (variant: the --variant text, "" without one).
+struct ProtocolSpec {
+  const char* name;
+  const char* description;
+  double default_limit;
+  const char* limit_name;
+  bool map_choice = true;
+  std::vector<std::string> variants;  // allowed --variant values (first: default); none: no option
+};
+
+template <class Options>
+void add_protocol(CLI::App& bench, Runner& run, const ProtocolSpec& spec,
+                  const std::function<void(CLI::App*, Options&)>& own,
+                  const std::function<int(Options&, const std::string&)>& start) {
+  auto o = std::make_shared<Options>();
+  auto a = std::make_shared<CommonArgs>();
+  auto limit = std::make_shared<double>();
+  auto map_file = std::make_shared<std::string>();
+  auto variant = std::make_shared<std::string>(spec.variants.empty() ? "" : spec.variants.front());
+  CLI::App* cmd = bench.add_subcommand(spec.name, spec.description);
+  add_common(cmd, *a, *limit, spec.default_limit, spec.limit_name);
+  if constexpr (requires { o->map; }) {
+    if (spec.map_choice) add_map_choice(cmd, o->map, *map_file);
+  }
+  own(cmd, *o);
+  if (!spec.variants.empty()) {
+    cmd->add_option("--variant", *variant, "At-goal variant")
+        ->check(CLI::IsMember(spec.variants))
+        ->capture_default_str();
+  }
+  cmd->callback([&run, o, a, limit, map_file, variant, start] {
+    run = [o, a, limit, map_file, variant, start] {
+      o->common = common_options(*a, *limit);
+      if constexpr (requires { o->map; }) {
+        if (!map_file->empty()) o->map.map_file = *map_file;
+      }
+      return start(*o, *variant);
+    };
+  });
+}
+
 }  // namespace
 
 void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
-  {  // fixed-scene
-    auto o = std::make_shared<harness::FixedSceneOptions>();
-    auto a = std::make_shared<CommonArgs>();
-    auto limit = std::make_shared<double>();
-    auto map_file = std::make_shared<std::string>();
-    auto variant = std::make_shared<std::string>("stay");
-    auto ns = std::make_shared<std::vector<std::size_t>>();
-    CLI::App* cmd = bench.add_subcommand(
-        "fixed-scene", "One warehouse, N = 100..1000, several seeds (paper Table I, Fig. 3)");
-    add_common(cmd, *a, *limit, 600.0, "--time-limit");
-    add_map_choice(cmd, o->map, *map_file);
-    cmd->add_option("--n", *ns, "Fleet sizes, comma separated (default 100,200,...,1000)")
-        ->delimiter(',')
-        ->check(CLI::PositiveNumber);
-    cmd->add_option("--seeds", o->seeds, "Seeds 1..K per N")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--variant", *variant, "At-goal variant")
-        ->check(CLI::IsMember({"stay", "vanish", "both"}))
-        ->capture_default_str();
-    cmd->callback([&run, o, a, limit, map_file, variant, ns] {
-      run = [o, a, limit, map_file, variant, ns] {
-        o->common = common_options(*a, *limit);
-        if (!map_file->empty()) o->map.map_file = *map_file;
-        o->ns = *ns;
-        if (o->ns.empty()) {
-          for (std::size_t n = 100; n <= 1000; n += 100) o->ns.push_back(n);
+  using harness::BudgetOptions;
+  using harness::FixedSceneOptions;
+  using harness::MovingaiOptions;
+  using harness::TrafficOptions;
+  add_protocol<FixedSceneOptions>(
+      bench, run,
+      {"fixed-scene", "One warehouse, N = 100..1000, several seeds (paper Table I, Fig. 3)", 600.0,
+       "--time-limit", true, {"stay", "vanish", "both"}},
+      [](CLI::App* cmd, FixedSceneOptions& o) {
+        cmd->add_option("--n", o.ns, "Fleet sizes, comma separated (default 100,200,...,1000)")
+            ->delimiter(',')
+            ->check(CLI::PositiveNumber);
+        cmd->add_option("--seeds", o.seeds, "Seeds 1..K per N")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+      },
+      [](FixedSceneOptions& o, const std::string& variant) {
+        if (o.ns.empty()) {
+          for (std::size_t n = 100; n <= 1000; n += 100) o.ns.push_back(n);
         }
-        o->variants = variants_of(*variant);
-        return harness::run_fixed_scene(*o);
-      };
-    });
-  }
-  {  // budget
-    auto o = std::make_shared<harness::BudgetOptions>();
-    auto a = std::make_shared<CommonArgs>();
-    auto limit = std::make_shared<double>();
-    auto map_file = std::make_shared<std::string>();
-    auto variant = std::make_shared<std::string>("stay");
-    CLI::App* cmd = bench.add_subcommand(
-        "budget", "Double N from --start until a run fails or exceeds the budget (Table II)");
-    add_common(cmd, *a, *limit, 600.0, "--budget");
-    add_map_choice(cmd, o->map, *map_file);
-    cmd->add_option("--start", o->start, "First fleet size")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--max-n", o->max_n, "Stop doubling above this N (0: no cap)")
-        ->capture_default_str();
-    cmd->add_option("--seed", o->seed, "Instance seed")
-        ->check(unsigned_integer())
-        ->capture_default_str();
-    cmd->add_option("--variant", *variant, "At-goal variant")
-        ->check(CLI::IsMember({"stay", "vanish"}))
-        ->capture_default_str();
-    cmd->callback([&run, o, a, limit, map_file, variant] {
-      run = [o, a, limit, map_file, variant] {
-        o->common = common_options(*a, *limit);
-        if (!map_file->empty()) o->map.map_file = *map_file;
-        o->variant = *parse_variant(*variant);
-        return harness::run_budget(*o);
-      };
-    });
-  }
-  {  // traffic
-    auto o = std::make_shared<harness::TrafficOptions>();
-    auto a = std::make_shared<CommonArgs>();
-    auto limit = std::make_shared<double>();
-    auto map_file = std::make_shared<std::string>();
-    auto variant = std::make_shared<std::string>("stay");
-    CLI::App* cmd = bench.add_subcommand(
-        "traffic", "Occupancy and contention heatmaps for one instance (paper Fig. 5)");
-    add_common(cmd, *a, *limit, 600.0, "--time-limit");
-    add_map_choice(cmd, o->map, *map_file);
-    cmd->add_option("--n", o->n, "Fleet size")->check(CLI::PositiveNumber)->capture_default_str();
-    cmd->add_option("--seed", o->seed, "Instance seed")
-        ->check(unsigned_integer())
-        ->capture_default_str();
-    cmd->add_option("--variant", *variant, "At-goal variant")
-        ->check(CLI::IsMember({"stay", "vanish"}))
-        ->capture_default_str();
-    cmd->callback([&run, o, a, limit, map_file, variant] {
-      run = [o, a, limit, map_file, variant] {
-        o->common = common_options(*a, *limit);
-        if (!map_file->empty()) o->map.map_file = *map_file;
-        o->variant = *parse_variant(*variant);
-        return harness::run_traffic(*o);
-      };
-    });
-  }
-  {  // movingai
-    auto o = std::make_shared<harness::MovingaiOptions>();
-    auto a = std::make_shared<CommonArgs>();
-    auto limit = std::make_shared<double>();
-    auto map_file = std::make_shared<std::string>();
-    auto scens = std::make_shared<std::vector<std::string>>();
-    CLI::App* cmd = bench.add_subcommand("movingai", "MovingAI map and scens, first N rows, stay");
-    add_common(cmd, *a, *limit, 60.0, "--time-limit");
-    cmd->add_option("--map", *map_file, "MovingAI .map")->required()->check(CLI::ExistingFile);
-    cmd->add_option("--scens", *scens, "Scen files, comma separated")
-        ->required()
-        ->delimiter(',')
-        ->check(CLI::ExistingFile);
-    cmd->add_option("--n", o->ns, "Fleet sizes, comma separated")
-        ->required()
-        ->delimiter(',')
-        ->check(CLI::PositiveNumber);
-    cmd->callback([&run, o, a, limit, map_file, scens] {
-      run = [o, a, limit, map_file, scens] {
-        o->common = common_options(*a, *limit);
-        o->map_file = *map_file;
-        o->scens.assign(scens->begin(), scens->end());
-        return harness::run_movingai(*o);
-      };
-    });
-  }
+        o.variants = variants_of(variant);
+        return harness::run_fixed_scene(o);
+      });
+  add_protocol<BudgetOptions>(
+      bench, run,
+      {"budget", "Double N from --start until a run fails or exceeds the budget (Table II)", 600.0,
+       "--budget", true, {"stay", "vanish"}},
+      [](CLI::App* cmd, BudgetOptions& o) {
+        cmd->add_option("--start", o.start, "First fleet size")
+            ->check(CLI::PositiveNumber)
+            ->capture_default_str();
+        cmd->add_option("--max-n", o.max_n, "Stop doubling above this N (0: no cap)")
+            ->capture_default_str();
+        cmd->add_option("--seed", o.seed, "Instance seed")
+            ->check(unsigned_integer())
+            ->capture_default_str();
+      },
+      [](BudgetOptions& o, const std::string& variant) {
+        o.variant = *parse_variant(variant);
+        return harness::run_budget(o);
+      });
+  add_protocol<TrafficOptions>(
+      bench, run,
+      {"traffic", "Occupancy and contention heatmaps for one instance (paper Fig. 5)", 600.0,
+       "--time-limit", true, {"stay", "vanish"}},
+      [](CLI::App* cmd, TrafficOptions& o) {
+        cmd->add_option("--n", o.n, "Fleet size")->check(CLI::PositiveNumber)->capture_default_str();
+        cmd->add_option("--seed", o.seed, "Instance seed")
+            ->check(unsigned_integer())
+            ->capture_default_str();
+      },
+      [](TrafficOptions& o, const std::string& variant) {
+        o.variant = *parse_variant(variant);
+        return harness::run_traffic(o);
+      });
+  auto scens = std::make_shared<std::vector<std::string>>();
+  auto movingai_map = std::make_shared<std::string>();
+  add_protocol<MovingaiOptions>(
+      bench, run,
+      {"movingai", "MovingAI map and scens, first N rows, stay", 60.0, "--time-limit", false, {}},
+      [scens, movingai_map](CLI::App* cmd, MovingaiOptions& o) {
+        cmd->add_option("--map", *movingai_map, "MovingAI .map")
+            ->required()
+            ->check(CLI::ExistingFile);
+        cmd->add_option("--scens", *scens, "Scen files, comma separated")
+            ->required()
+            ->delimiter(',')
+            ->check(CLI::ExistingFile);
+        cmd->add_option("--n", o.ns, "Fleet sizes, comma separated")
+            ->required()
+            ->delimiter(',')
+            ->check(CLI::PositiveNumber);
+      },
+      [scens, movingai_map](MovingaiOptions& o, const std::string&) {
+        o.map_file = *movingai_map;
+        o.scens.assign(scens->begin(), scens->end());
+        return harness::run_movingai(o);
+      });
 }
 
 }  // namespace tracs::cli

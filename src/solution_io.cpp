@@ -6,6 +6,7 @@
 
 #include "solution_formats.hpp"
 #include "tracs/input_error.hpp"
+#include "tracs/text_lines.hpp"
 
 namespace tracs {
 
@@ -26,13 +27,7 @@ SolutionFile parse_solution(std::istream& in, const std::string& name, const Gri
 }
 
 SolutionFile read_solution(const std::filesystem::path& file, const Grid& grid) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    throw InputError(file.string(), 0, "is a directory, not a file");
-  }
-  if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), 0, "no such file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string(), 0, "cannot open file for reading");
+  std::ifstream in = open_input_file(file);
   return parse_solution(in, file.string(), grid);
 }
 

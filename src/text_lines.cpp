@@ -21,7 +21,7 @@ std::vector<TextLine> read_lines(std::istream& in) {
   return lines;
 }
 
-std::vector<TextLine> read_file_lines(const std::filesystem::path& file) {
+std::ifstream open_input_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
     throw InputError(file.string(), 0, "is a directory, not a file");
@@ -29,6 +29,11 @@ std::vector<TextLine> read_file_lines(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file, ec)) throw InputError(file.string(), 0, "no such file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "cannot open file for reading");
+  return in;
+}
+
+std::vector<TextLine> read_file_lines(const std::filesystem::path& file) {
+  std::ifstream in = open_input_file(file);
   return read_lines(in);
 }
 

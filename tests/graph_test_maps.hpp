@@ -11,17 +11,9 @@
 #include "tracs/grid_search.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/routing_graph.hpp"
+#include "test_maps.hpp"
 
 namespace tracs::testing {
-
-// Rows of a MovingAI map body, one string per row.
-inline Grid grid_of(const std::vector<std::string>& rows) {
-  std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " +
-                     std::to_string(rows.front().size()) + "\nmap\n";
-  for (const auto& r : rows) text += r + "\n";
-  std::istringstream in(text);
-  return parse_map(in, "test.map");
-}
 
 // The mask as `tracs graph --json` writes it: one hex digit per cell.
 inline std::vector<std::string> mask_rows(const RoutingGraph& g) {

@@ -14,15 +14,11 @@
 #include "tracs/routing_graph.hpp"
 #include "tracs/solution.hpp"
 
+#include "test_maps.hpp"
+
 namespace tracs::testutil {
 
-inline Grid grid_from(const std::vector<std::string>& rows) {
-  std::string text = fmt::format("type octile\nheight {}\nwidth {}\nmap\n", rows.size(),
-                                 rows.front().size());
-  for (const auto& r : rows) text += r + "\n";
-  std::istringstream in(text);
-  return parse_map(in, "test.map");
-}
+inline Grid grid_from(const std::vector<std::string>& rows) { return testing::grid_of(rows); }
 
 // Rows drive east on even y and west on odd y, columns south on even x and north on odd x:
 // the classic alternating street grid, restricted to free neighbours.

@@ -3,6 +3,8 @@
 // validity of every route, thread-count independence, and the cache.
 #include <gtest/gtest.h>
 
+#include "test_maps.hpp"
+
 #include <deque>
 #include <sstream>
 
@@ -17,11 +19,6 @@
 namespace tracs {
 namespace {
 
-Grid grid_from(const std::string& rows, int w, int h) {
-  std::istringstream in("type octile\nheight " + std::to_string(h) + "\nwidth " +
-                        std::to_string(w) + "\nmap\n" + rows);
-  return parse_map(in, "test.map");
-}
 
 // Shortest distances over allowed moves (the optimum the router must match).
 std::vector<int> directed_bfs(const RoutingGraph& g, Cell s) {
@@ -59,7 +56,7 @@ std::vector<Cell> cells(const Grid& g, std::initializer_list<Point> ps) {
 
 // The ring of test_routing_graph_derive: clockwise around a pillar, two-way stub at x = 3.
 RoutingGraph ring_with_stub() {
-  const Grid g = grid_from("....\n.@..\n....\n", 4, 3);
+  const Grid g = testing::grid_of_lines("....\n.@..\n....\n");
   std::vector<std::uint8_t> m(g.size(), 0);
   auto at = [&](int x, int y) -> std::uint8_t& { return m[g.cell({x, y})]; };
   at(0, 0) = kEast; at(1, 0) = kEast; at(2, 0) = kSouth | kEast;
@@ -70,7 +67,7 @@ RoutingGraph ring_with_stub() {
 
 // Shelf blocks with one-lane aisles and cross aisles, oriented by the toy policy.
 Grid small_warehouse() {
-  return grid_from(
+  return testing::grid_of_lines(
       "......................\n"
       "..@@@@.@@@@.@@@@.@@@..\n"
       "..@@@@.@@@@.@@@@.@@@..\n"
@@ -79,8 +76,7 @@ Grid small_warehouse() {
       "..@@@@.@@@@.@@@@.@@@..\n"
       "......................\n"
       "..@@@@.@@@@.@@@@.@@@..\n"
-      "......................\n",
-      22, 9);
+      "......................\n");
 }
 
 TEST(HybridRouter, ExactRouteAroundRing) {
@@ -104,7 +100,7 @@ TEST(HybridRouter, ExactRouteAroundRing) {
 }
 
 TEST(HybridRouter, UnreachableAndBlockedGiveEmpty) {
-  const Grid g = grid_from("....\n@@@@\n....\n", 4, 3);
+  const Grid g = testing::grid_of_lines("....\n@@@@\n....\n");
   std::vector<std::uint8_t> m(g.size(), 0);
   for (int x = 0; x < 3; ++x) m[g.cell({x, 0})] = kEast;  // a one-way lane, no way back
   for (int x = 0; x < 4; ++x) m[g.cell({x, 2})] = kEast | kWest;
@@ -160,15 +156,14 @@ TEST(HybridRouter, ShortestOverAllowedMovesOnSmallWarehouse) {
 // Dead-end stubs, a lone corridor and a pillar: the builder keeps some links two-way, so the
 // local searches meet lanes that lead both ways.
 TEST(HybridRouter, ShortestOverAllowedMovesWithTwoWayLanes) {
-  const Grid g = grid_from(
+  const Grid g = testing::grid_of_lines(
       "..........@...\n"
       ".@@@@.@@.@@.@.\n"
       ".......@......\n"
       "@@@.@@@@@@@.@@\n"
       "..........@...\n"
       ".@@.@@.@......\n"
-      "...........@..\n",
-      14, 7);
+      "...........@..\n");
   const BuiltGraph built = build_routing_graph(g);
   ASSERT_TRUE(built.report.strongly_connected);
   ASSERT_GT(built.report.two_way_cells, 0);

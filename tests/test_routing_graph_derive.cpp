@@ -1,6 +1,8 @@
 // RoutingGraph::from_moves: junctions, edges and two-way segments derived from a move mask.
 #include <gtest/gtest.h>
 
+#include "test_maps.hpp"
+
 #include <sstream>
 
 #include "tracs/map_io.hpp"
@@ -9,15 +11,10 @@
 namespace tracs {
 namespace {
 
-Grid grid_from(const std::string& rows, int w, int h) {
-  std::istringstream in("type octile\nheight " + std::to_string(h) + "\nwidth " +
-                        std::to_string(w) + "\nmap\n" + rows);
-  return parse_map(in, "test.map");
-}
 
 // A 4x3 ring around one pillar, driven clockwise, with a two-way stub off its top-right.
 TEST(RoutingGraphDerive, RingWithStub) {
-  const Grid g = grid_from("....\n.@..\n....\n", 4, 3);
+  const Grid g = testing::grid_of_lines("....\n.@..\n....\n");
   std::vector<std::uint8_t> m(g.size(), 0);
   auto at = [&](int x, int y) -> std::uint8_t& { return m[g.cell({x, y})]; };
   // Ring cells (x in 0..2, y in 0..2 except pillar (1,1)): clockwise.

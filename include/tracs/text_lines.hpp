@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <istream>
 #include <string>
 #include <string_view>
@@ -16,7 +17,10 @@ struct TextLine {
 
 // Reads every line of a stream; the name is only used for error messages.
 std::vector<TextLine> read_lines(std::istream& in);
-// Opens a file; throws InputError(file, 0, "cannot open ...") when it cannot be read.
+// Opens a file for binary reading; throws InputError(file, 0, ...) for a directory, a missing
+// file or one that cannot be opened. Every file parser opens its input through this.
+std::ifstream open_input_file(const std::filesystem::path& file);
+// open_input_file + read_lines.
 std::vector<TextLine> read_file_lines(const std::filesystem::path& file);
 
 // Strict integer parsing: the whole token must be a number in [lo, hi].
