@@ -38,9 +38,10 @@ PlanStats plan_stats(const Grid& grid, const Instance& inst, const Solution& sol
 
 std::int64_t flowtime_lower_bound(const Grid& grid, const Instance& inst) {
   std::int64_t sum = 0;
+  GridDistance distance(grid);  // A*: a BFS per robot costs minutes at 20,000 robots
   for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto d = bfs_distances(grid, inst.goals[i]);
-    if (d[inst.starts[i]] > 0) sum += d[inst.starts[i]];
+    const std::int32_t d = distance(inst.starts[i], inst.goals[i]);
+    if (d > 0) sum += d;
   }
   return sum;
 }

@@ -90,9 +90,9 @@ Instance random_instance(const Grid& grid, std::size_t n, std::uint64_t seed) {
 
 std::vector<ScenRow> scen_rows(const Grid& grid, const Instance& inst, const std::string& map_name) {
   std::vector<ScenRow> rows;
+  GridDistance distance(grid);  // one search per robot, not a BFS over the whole map
   for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto dist = bfs_distances(grid, inst.starts[i]);
-    const int d = dist[inst.goals[i]];
+    const int d = distance(inst.starts[i], inst.goals[i]);
     ScenRow r;
     r.bucket = d / 4;
     r.map = map_name;
