@@ -96,7 +96,8 @@ int run_plan(PlanArgs& args) {
   meta.params["status"] = std::string(to_string(res.status));
   if (res.solution.paths.size() != inst.size()) {
     if (!args.text_out.empty() || !args.json_out.empty()) {
-      std::cerr << "no plan written: the planner stopped before scheduling\n";
+      std::cerr << "no plan written: the planner stopped (" << to_string(res.status)
+                << ") before any robot was scheduled\n";
     }
   } else if (!args.text_out.empty()) {
     if (args.options.variant != Variant::kStay) {
