@@ -11,3 +11,15 @@ if(TARGET tracs_cli)
   add_dependencies(tracs_tests tracs_cli)
 endif()
 gtest_discover_tests(tracs_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Another project consumes the installed library through find_package(tracs).
+if(TRACS_INSTALL)
+  add_test(NAME FindPackageConsumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                   -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(FindPackageConsumer PROPERTIES TIMEOUT 300)
+endif()
