@@ -39,7 +39,7 @@ std::int64_t count_late(const std::vector<std::vector<Cell>>& routes, const Inst
 
 GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& inst,
                                    std::vector<std::vector<Cell>>& routes,
-                                   const GoalAvoidOptions& options) {
+                                   const GoalAvoidOptions& options, const Termination* stop) {
   GoalAvoidReport report;
   std::vector<std::int32_t> park_time(graph.grid().size(), kNever);
   for (std::size_t i = 0; i < inst.size(); ++i) {
@@ -52,6 +52,10 @@ GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& in
   for (int pass = 0; pass < options.passes; ++pass) {
     bool changed = false;
     for (std::size_t i = 0; i < inst.size(); ++i) {
+      if (stop != nullptr && i % 64 == 0 && stop->time_up()) {
+        report.interrupted = true;
+        break;
+      }
       std::vector<Cell>& route = routes[i];
       std::size_t from = 1;
       for (int repair = 0; repair < options.repairs_per_route; ++repair) {
@@ -67,7 +71,7 @@ GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& in
         }
         const SearchCosts costs{{}, park_time, options.park_penalty, a};
         from = static_cast<std::size_t>(k) + 1;
-        if (!search.find(route[a], inst.goals[i], costs, tail)) continue;
+        if (!search.find(route[a], inst.goals[i], costs, tail, options.max_expansions)) continue;
         if (std::equal(tail.begin(), tail.end(), route.begin() + a, route.end())) continue;
         route.resize(a);
         route.insert(route.end(), tail.begin(), tail.end());
@@ -82,7 +86,7 @@ GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& in
         from = static_cast<std::size_t>(kept) + 1;
       }
     }
-    if (!changed) break;
+    if (!changed || report.interrupted) break;
   }
   report.late_crossings_after = count_late(routes, inst, park_time);
   return report;

@@ -58,7 +58,7 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     return finish();
   }
   if (options.variant == Variant::kStay && options.avoid_goals) {
-    res.metrics.goal_avoid = avoid_parked_goals(graph, inst, routes, options.goal_avoid);
+    res.metrics.goal_avoid = avoid_parked_goals(graph, inst, routes, options.goal_avoid, &stop);
   }
   for (const auto& r : routes) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
