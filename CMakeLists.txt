@@ -18,6 +18,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Before any target: the install paths appear in the targets' INSTALL_INTERFACE.
+include(GNUInstallDirs)
+
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)
@@ -46,7 +49,6 @@ if(TRACS_FUZZ)
 endif()
 
 if(TRACS_INSTALL)
-  include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
   install(TARGETS tracs tracs_warnings EXPORT tracsTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

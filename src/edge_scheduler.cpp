@@ -157,17 +157,19 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
   for (std::int32_t i = 0; i < n; ++i) {
     if (s.robots[i].route.size() > 1) add_demand(s, i);
   }
+  std::vector<std::int32_t> vanishing;
   for (std::int32_t i = 0; i < n; ++i) {
     if (s.robots[i].route.size() == 1) {
       arrive(s, i);
       if (s.robots[i].phase == Phase::kMoving) count_in(s, i);
+      // A robot that starts on its goal leaves the floor (vanish) like any other arrival.
+      if (s.robots[i].phase == Phase::kGone) vanishing.push_back(i);
     } else {
       count_in(s, i);
     }
   }
   if (options_.variant == Variant::kStay && options_.parking_order) build_gates(s);
   Watchdog watchdog(s);
-  std::vector<std::int32_t> vanishing;
   std::vector<std::int32_t> movers;
   for (;; ++s.t) {
     for (std::int32_t i : vanishing) s.occ[s.robots[i].cell] = kNone;

@@ -55,6 +55,22 @@ TEST(EdgeSchedulerTraps, FullRingRotates) {
   }
 }
 
+// Under vanish a robot that starts on its goal leaves the floor at once: a robot whose way
+// runs through that cell drives on (it used to wait behind it forever).
+TEST(EdgeSchedulerTraps, VanishRobotStartingOnItsGoalLeavesAtOnce) {
+  Ring ring;
+  Instance inst;
+  inst.starts = {ring.cells[2], ring.cells[0]};
+  inst.goals = {ring.cells[2], ring.cells[4]};
+  SchedulerOptions opt;
+  opt.variant = Variant::kVanish;
+  const ScheduleResult res = schedule(ring.graph, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  EXPECT_EQ(res.finish[0], 0);
+  EXPECT_EQ(res.finish[1], 4);  // no wait: cells 1, 2, 3, 4
+  EXPECT_EQ(res.solution.paths[0].size(), 1u);
+}
+
 TEST(EdgeSchedulerTraps, FullRingRotatesUnderTightCapacity) {
   Ring ring;
   Instance inst;
