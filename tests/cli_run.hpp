@@ -17,9 +17,12 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CliResult run_cli(const std::string& args) {
+// `timeout_s` > 0 runs it under coreutils' timeout: a hang ends with exit 124, a crash with
+// 128 + the signal.
+inline CliResult run_cli(const std::string& args, int timeout_s = 0) {
   CliResult r;
-  const std::string command = std::string(TRACS_CLI) + " " + args + " 2>&1";
+  const std::string prefix = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+  const std::string command = prefix + std::string(TRACS_CLI) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
   std::array<char, 4096> buf{};
