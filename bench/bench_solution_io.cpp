@@ -5,39 +5,13 @@
 #include <sstream>
 #include <vector>
 
+#include "rotating_plan.hpp"
 #include "tracs/solution_io.hpp"
 
 namespace {
 
-struct Plan {
-  tracs::Grid grid;
-  tracs::Instance inst;
-  tracs::Solution sol;
-};
-
-// Robots turning around their own 2x2 blocks, as in bench_validator.cpp.
-Plan rotating_plan(int side, int steps) {
-  Plan p{tracs::Grid(side, side, std::vector<std::uint8_t>(static_cast<std::size_t>(side) * side, 1)), {}, {}};
-  const int dx[4] = {0, 1, 1, 0};
-  const int dy[4] = {0, 0, 1, 1};
-  for (int by = 0; by < side; by += 2) {
-    for (int bx = 0; bx < side; bx += 2) {
-      for (int k = 0; k < 4; ++k) {
-        std::vector<tracs::Cell> path(static_cast<std::size_t>(steps));
-        for (int t = 0; t < steps; ++t) {
-          path[static_cast<std::size_t>(t)] = p.grid.cell({bx + dx[(k + t) % 4], by + dy[(k + t) % 4]});
-        }
-        p.inst.starts.push_back(path.front());
-        p.inst.goals.push_back(path.back());
-        p.sol.paths.push_back(std::move(path));
-      }
-    }
-  }
-  return p;
-}
-
 void BM_SolutionTextWriteRead(benchmark::State& state) {
-  const Plan p = rotating_plan(142, static_cast<int>(state.range(0)));
+  const auto p = tracs::bench::rotating_plan(142, static_cast<int>(state.range(0)));
   std::size_t bytes = 0;
   for (auto _ : state) {
     std::stringstream s;

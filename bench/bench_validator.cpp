@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "rotating_plan.hpp"
 #include "tracs/validator.hpp"
 
 namespace {
@@ -12,25 +13,7 @@ namespace {
 void BM_ValidateRotatingBlocks(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));  // grid side, even
   const int steps = static_cast<int>(state.range(1));
-  const tracs::Grid grid(side, side, std::vector<std::uint8_t>(static_cast<std::size_t>(side) * side, 1));
-  tracs::Solution sol;
-  tracs::Instance inst;
-  const int dx[4] = {0, 1, 1, 0};  // clockwise corners of a block
-  const int dy[4] = {0, 0, 1, 1};
-  for (int by = 0; by < side; by += 2) {
-    for (int bx = 0; bx < side; bx += 2) {
-      for (int k = 0; k < 4; ++k) {
-        std::vector<tracs::Cell> path(static_cast<std::size_t>(steps));
-        for (int t = 0; t < steps; ++t) {
-          const int corner = (k + t) % 4;
-          path[static_cast<std::size_t>(t)] = grid.cell({bx + dx[corner], by + dy[corner]});
-        }
-        inst.starts.push_back(path.front());
-        inst.goals.push_back(path.back());
-        sol.paths.push_back(std::move(path));
-      }
-    }
-  }
+  const auto [grid, inst, sol] = tracs::bench::rotating_plan(side, steps);
   for (auto _ : state) {
     const auto report = tracs::validate_solution(grid, inst, sol);
     if (!report.valid) state.SkipWithError("rotation plan reported invalid");
