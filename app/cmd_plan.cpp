@@ -30,6 +30,7 @@ struct PlanArgs {
   std::size_t random = 0;
   std::uint64_t seed = 1;
   std::string at_goal = "stay";
+  std::string finisher = "search";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -71,6 +72,7 @@ int run_plan(PlanArgs& args) {
     return kExitBadInput;
   }
   args.options.variant = *parse_variant(args.at_goal);
+  args.options.finish_with_search = args.finisher == "search";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -81,10 +83,13 @@ int run_plan(PlanArgs& args) {
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f}\n",
+      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(),
       m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms,
-      m.peak_rss_mb);
+      m.peak_rss_mb,
+      m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
+                                    m.finisher.from_step, m.finisher.unfinished)
+                      : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
   meta.map_file = std::filesystem::path(args.map).filename().string();
@@ -153,6 +158,23 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "wall-clock seconds from the start: loading, graph, planning, validation")
       ->check(finite_number())
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--finisher", args->finisher,
+                  "what continues a run the scheduler's watchdog stopped: search (LaCAM) or none")
+      ->check(CLI::IsMember({"search", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--handover-steps", args->options.handover_steps,
+                  "with the search on: steps without a robot finishing before the scheduler stops "
+                  "(0: its own bound, 8 x (width + height) + 512)")
+      ->check(CLI::Range(0, 1'000'000'000))
+      ->capture_default_str();
+  cmd->add_option("--attempts", args->options.attempts,
+                  "stay: scheduler runs (each with one setting changed) before giving up, 1 to 4")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
+  cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
+                  "configurations the search may keep before it gives up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");

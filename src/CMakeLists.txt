@@ -6,6 +6,7 @@ add_library(tracs
   cell_search.cpp
   edge_scheduler.cpp
   goal_avoidance.cpp
+  goal_distances.cpp
   graph_builder.cpp
   graph_route_cache.cpp
   grid.cpp
@@ -16,12 +17,15 @@ add_library(tracs
   instance.cpp
   json_lines.cpp
   junction_table.cpp
+  lacam.cpp
+  lacam_finish.cpp
   lane_corners.cpp
   lanes.cpp
   local_access.cpp
   map_io.cpp
   path_quality.cpp
   peak_memory.cpp
+  pibt.cpp
   plan_metrics.cpp
   planner.cpp
   routing_graph.cpp

@@ -76,6 +76,17 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"p95", q.p95}};
   }
   j["path_quality"] = pq;
+  const FinishReport& f = m.finisher;
+  j["attempts"] = m.attempts;
+  j["finisher"] = {{"used", f.used},
+                   {"attempt", f.attempt},
+                   {"status", std::string(to_string(f.status))},
+                   {"from_step", f.from_step},
+                   {"steps", f.steps},
+                   {"unfinished", f.unfinished},
+                   {"nodes", f.stats.nodes},
+                   {"revisits", f.stats.revisits},
+                   {"ms", f.ms}};
   j["scheduler"] = {{"steps", m.scheduler.steps},
                     {"yields", m.scheduler.yields},
                     {"holds", m.scheduler.holds},
@@ -99,7 +110,13 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"time_limit_s", o.time_limit_s},
           {"max_steps", o.max_steps},
           {"avoid_goals", o.avoid_goals},
-          {"waiver_wait", o.scheduler.waiver_wait}};
+          {"waiver_wait", o.scheduler.waiver_wait},
+          {"finish_with_search", o.finish_with_search},
+          {"handover_steps", o.handover_steps},
+          {"attempts", o.attempts},
+          {"search_nodes", o.lacam.max_nodes},
+          {"search_seed", o.lacam.seed},
+          {"search_goal_penalty", o.lacam.goal_penalty}};
 }
 
 }  // namespace tracs

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "tracs/peak_memory.hpp"
@@ -18,6 +19,64 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// LaCAM from where the scheduler stopped; on success the run is solved and the finish steps
+// are read off the joined paths (stay: the last arrival; vanish: the step on the goal).
+void finish_by_search(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                      const Termination& stop, ScheduleResult& sched, FinishReport& report) {
+  LacamOptions lo = options.lacam;
+  lo.variant = options.variant;
+  report = finish_with_lacam(graph, inst.goals, sched.solution.paths, lo, stop);
+  if (!report.used) return;
+  if (report.status != PlanStatus::kSolved) {
+    sched.message += fmt::format("; the configuration search from step {} ({} robots unfinished) "
+                                 "ended {} after {} nodes",
+                                 report.from_step, report.unfinished, to_string(report.status),
+                                 report.stats.nodes);
+    if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
+    return;
+  }
+  sched.status = PlanStatus::kSolved;
+  sched.message.clear();
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    const auto& p = sched.solution.paths[i];
+    auto t = static_cast<std::int64_t>(p.size()) - 1;
+    if (options.variant == Variant::kStay) {
+      while (t > 0 && p[static_cast<std::size_t>(t) - 1] == inst.goals[i]) --t;
+    }
+    sched.finish[i] = t;
+  }
+}
+
+// Attempt k > 0 of a stay run re-runs the scheduler with one setting changed: its stuck states
+// differ, and the search finishes different ones (warehouse-10-20-10-2-1, N=500, random-1..25:
+// each setting alone ends 16-18 runs solved, the four in this order 24).
+constexpr int kAttemptKinds = 4;
+
+PlanOptions attempt_options(const PlanOptions& base, int k) {
+  PlanOptions o = base;
+  if (k == 1) o.scheduler.lookahead = 4;
+  if (k == 2) o.avoid_goals = false;
+  if (k == 3) o.scheduler.park_penalty = 8;
+  return o;
+}
+
+ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& inst,
+                                   const PlanOptions& options, const Termination& stop,
+                                   std::vector<std::vector<Cell>> routes, FinishReport& report) {
+  SchedulerOptions so = options.scheduler;
+  so.variant = options.variant;
+  so.rho = options.rho;
+  so.headway = options.headway;
+  if (options.finish_with_search && options.handover_steps > 0 && so.livelock_steps == 0) {
+    so.livelock_steps = options.handover_steps;
+  }
+  ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
+  if (sched.status == PlanStatus::kNoProgress && options.finish_with_search) {
+    finish_by_search(graph, inst, options, stop, sched, report);
+  }
+  return sched;
 }
 
 }  // namespace
@@ -45,38 +104,57 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     return res;
   };
 
-  std::vector<std::vector<Cell>> routes;
+  std::vector<std::vector<Cell>> raw;
   if (!time_up_in("routing")) {
     HybridRouter router(graph, options.router);
-    routes = router.route_all(inst.starts, inst.goals, &stop);
+    raw = router.route_all(inst.starts, inst.goals, &stop);
   }
   if (time_up_in("routing")) {
     std::size_t routed = 0;
-    for (const auto& r : routes) routed += !r.empty();
+    for (const auto& r : raw) routed += !r.empty();
     res.message += fmt::format(", {} of {} robots routed", routed, inst.size());
     res.metrics.routing_ms = ms_since(t0);
     return finish();
   }
-  if (options.variant == Variant::kStay && options.avoid_goals) {
-    res.metrics.goal_avoid = avoid_parked_goals(graph, inst, routes, options.goal_avoid, &stop);
-  }
-  for (const auto& r : routes) {
+  const bool stay = options.variant == Variant::kStay;
+  std::vector<std::vector<Cell>> refined;  // raw routes moved off goals parked before they pass
+  auto refine = [&] {
+    refined = raw;
+    res.metrics.goal_avoid = avoid_parked_goals(graph, inst, refined, options.goal_avoid, &stop);
+  };
+  if (stay && options.avoid_goals) refine();
+  for (const auto& r : (stay && options.avoid_goals) ? refined : raw) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
   }
   res.metrics.routing_ms = ms_since(t0);
   if (time_up_in("goal-aware route refinement")) return finish();
 
   const Clock::time_point t1 = Clock::now();
-  SchedulerOptions so = options.scheduler;
-  so.variant = options.variant;
-  so.rho = options.rho;
-  so.headway = options.headway;
-  ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
-  res.status = sched.status;
-  res.message = std::move(sched.message);
-  res.solution = std::move(sched.solution);
-  res.finish = std::move(sched.finish);
-  res.metrics.scheduler = sched.stats;
+  const int attempts = stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
+  ScheduleResult best;
+  for (int k = 0; k < attempts; ++k) {
+    if (k > 0 && stop.time_up()) break;
+    const PlanOptions a = attempt_options(options, k);
+    if (a.avoid_goals && stay && refined.empty()) refine();
+    FinishReport report;
+    ScheduleResult sched = schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
+    report.attempt = k;
+    res.metrics.attempts = k + 1;
+    const auto done = [&](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
+    if (k == 0 || sched.status == PlanStatus::kSolved || done(sched) < done(best)) {
+      best = std::move(sched);
+      res.metrics.finisher = report;
+    }
+    if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
+  }
+  res.status = best.status;
+  res.message = std::move(best.message);
+  if (res.metrics.attempts > 1 && res.status != PlanStatus::kSolved) {
+    res.message += fmt::format(" (best of {} attempts)", res.metrics.attempts);
+  }
+  res.solution = std::move(best.solution);
+  res.finish = std::move(best.finish);
+  res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1);
 
   fill_metrics(grid, inst, res, stop);

@@ -2,12 +2,17 @@
 #include <gtest/gtest.h>
 
 #include "scheduler_test_util.hpp"
+#include "trap_maps.hpp"
 #include "tracs/edge_scheduler.hpp"
 
 namespace tracs {
 namespace {
 
 using testutil::at;
+using testutil::aisles;
+using testutil::lane;
+using testutil::lane_crossing;
+using testutil::Ring;
 
 ScheduleResult schedule(const RoutingGraph& g, const Instance& inst, SchedulerOptions opt) {
   EdgeScheduler sched(g, opt);
@@ -17,24 +22,6 @@ ScheduleResult schedule(const RoutingGraph& g, const Instance& inst, SchedulerOp
   EXPECT_EQ(res.solution.variant, opt.variant);
   return res;
 }
-
-// A 5x3 ring around three pillars, driven clockwise.
-struct Ring {
-  Grid grid = testutil::grid_from({".....", ".@@@.", "....."});
-  std::vector<Cell> cells;
-  RoutingGraph graph;
-  Ring() {
-    for (int x = 0; x < 5; ++x) cells.push_back(at(grid, x, 0));
-    cells.push_back(at(grid, 4, 1));
-    for (int x = 4; x >= 0; --x) cells.push_back(at(grid, x, 2));
-    cells.push_back(at(grid, 0, 1));
-    std::vector<std::uint8_t> m(grid.size(), 0);
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      m[cells[k]] = grid.move_between(cells[k], cells[(k + 1) % cells.size()]);
-    }
-    graph = RoutingGraph::from_moves(grid, m);
-  }
-};
 
 TEST(EdgeSchedulerTraps, FullRingRotates) {
   Ring ring;
@@ -87,18 +74,6 @@ TEST(EdgeSchedulerTraps, FullRingRotatesUnderTightCapacity) {
   EXPECT_GT(res.stats.waivers, 0);  // the full ring exceeds C(e); waivers keep it turning
 }
 
-// Three one-way aisles (rows 0, 2, 4) joined by columns 0 (north), 5 and 11 (south).
-RoutingGraph aisles(Grid& grid) {
-  grid = testutil::grid_from({"............", ".@@@@.@@@@@.", "............",
-                              ".@@@@.@@@@@.", "............"});
-  const std::vector<std::uint8_t> rows = {kEast, 0, kEast, 0, kWest};
-  std::vector<std::uint8_t> cols(12, 0);
-  cols[0] = kNorth;
-  cols[5] = kSouth;
-  cols[11] = kSouth;
-  return RoutingGraph::from_moves(grid, testutil::street_moves(grid, rows, cols));
-}
-
 TEST(EdgeSchedulerTraps, ParkedRobotInOneWayAisleMakesWay) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
@@ -126,30 +101,6 @@ TEST(EdgeSchedulerTraps, AllGoalsInOneAisle) {
   }
 }
 
-// Two clockwise rings joined by a two-way lane of four cells (row 1, x = 3..6).
-RoutingGraph lane(Grid& grid) {
-  grid = testutil::grid_from({"...@@@@...", ".@......@.", "...@@@@..."});
-  std::vector<std::uint8_t> m(grid.size(), 0);
-  for (int base : {0, 7}) {
-    auto set = [&](int x, int y, std::uint8_t mv) { m[at(grid, base + x, y)] |= mv; };
-    set(0, 0, kEast); set(1, 0, kEast); set(2, 0, kSouth); set(2, 1, kSouth);
-    set(2, 2, kWest); set(1, 2, kWest); set(0, 2, kNorth); set(0, 1, kNorth);
-  }
-  m[at(grid, 2, 1)] |= kEast;
-  m[at(grid, 7, 1)] |= kWest;
-  for (int x = 3; x <= 6; ++x) m[at(grid, x, 1)] = kEast | kWest;
-  return RoutingGraph::from_moves(grid, m);
-}
-
-Instance lane_crossing(const Grid& grid) {
-  Instance inst;
-  inst.starts = {at(grid, 0, 0), at(grid, 1, 0), at(grid, 0, 1), at(grid, 9, 2), at(grid, 8, 2),
-                 at(grid, 9, 1)};
-  inst.goals = {at(grid, 8, 0), at(grid, 9, 0), at(grid, 7, 2), at(grid, 1, 2), at(grid, 0, 2),
-                at(grid, 2, 2)};
-  return inst;
-}
-
 TEST(EdgeSchedulerTraps, TwoWayLaneEnteredFromBothEndsVanish) {
   Grid grid;
   const RoutingGraph g = lane(grid);
@@ -160,16 +111,10 @@ TEST(EdgeSchedulerTraps, TwoWayLaneEnteredFromBothEndsVanish) {
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
 }
 
-// Known broken (see the scheduler report): under stay a robot waiting on the lane's portal
-// for the direction lock and a robot leaving the lane face each other, and the step-aside
-// sends the wrong one back. The run ends in kNoProgress with a message, never a bad plan.
-TEST(EdgeSchedulerTraps, DISABLED_TwoWayLaneEnteredFromBothEndsStay) {
-  Grid grid;
-  const RoutingGraph g = lane(grid);
-  const ScheduleResult res = schedule(g, lane_crossing(grid), SchedulerOptions{});
-  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
-}
-
+// The scheduler alone does not solve this one under stay: a robot waiting on the lane's portal
+// for the direction lock and a robot leaving the lane face each other. It ends in kNoProgress
+// with a message and a valid prefix; the planner's configuration search then finishes it
+// (test_lacam.cpp, PlannerTraps.TwoWayLaneEnteredFromBothEndsStay).
 TEST(EdgeSchedulerTraps, TwoWayLaneFailureIsCleanUnderStay) {
   Grid grid;
   const RoutingGraph g = lane(grid);

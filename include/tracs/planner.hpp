@@ -16,6 +16,7 @@
 #include "tracs/graph_builder.hpp"
 #include "tracs/hybrid_router.hpp"
 #include "tracs/instance.hpp"
+#include "tracs/lacam.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/solution.hpp"
 
@@ -43,6 +44,16 @@ struct PlanOptions {
   GoalAvoidOptions goal_avoid;
   SchedulerOptions scheduler;  // the rest of the scheduler's settings (variant/rho/headway
                                // are taken from above)
+  // When the scheduler's watchdog ends a run unfinished (no_progress), LaCAM continues from
+  // the configuration it reached (lacam.hpp), under the same deadline and step limit.
+  bool finish_with_search = true;
+  LacamOptions lacam;          // its variant is taken from above
+  // With the search behind it, the scheduler's livelock bound (steps without a new robot
+  // finished) is this many steps instead of 8 x (width + height) + 512; 0 keeps that.
+  int handover_steps = 0;
+  // stay: when scheduler + search end unsolved, up to this many attempts in all, each with one
+  // scheduler setting changed (planner.cpp, attempt_options); 1: no retry, at most 4.
+  int attempts = 4;
   bool validate = true;      // run the independent validator on the result (not timed)
 };
 
@@ -68,6 +79,8 @@ struct PlanMetrics {
   std::array<QualityBucket, 4> path_quality;
   ScheduleStats scheduler;        // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
+  FinishReport finisher;          // the configuration search after the scheduler, if it ran
+  int attempts = 0;               // scheduler runs made (stay retries with other settings)
   bool validated = false;         // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
   // quality covers only the robots measured until then.

@@ -1,0 +1,71 @@
+// Per-robot distances to the goal along the routing graph's allowed moves, filled lazily by a
+// backward BFS from each goal (as lacam3's DistTable does on undirected grids). PIBT and LaCAM
+// rank a robot's next cells by these distances; on a directed graph the distance from a cell
+// to the goal is not the distance back, so the search runs over moves *into* each cell.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "tracs/routing_graph.hpp"
+
+namespace tracs {
+
+// The free cells of a routing graph as dense ids 0..size()-1, with the allowed moves out of and
+// into each cell (at most four of each).
+class MoveTable {
+ public:
+  explicit MoveTable(const RoutingGraph& graph);
+
+  std::int32_t size() const { return static_cast<std::int32_t>(cell_.size()); }
+  std::int32_t id(Cell c) const { return id_[c]; }     // -1 for blocked cells
+  Cell cell(std::int32_t v) const { return cell_[v]; }
+  std::span<const std::int32_t> out(std::int32_t v) const {
+    return {out_.data() + 4 * static_cast<std::size_t>(v), out_count_[v]};
+  }
+  std::span<const std::int32_t> in(std::int32_t v) const {
+    return {in_.data() + 4 * static_cast<std::size_t>(v), in_count_[v]};
+  }
+
+ private:
+  std::vector<std::int32_t> id_;
+  std::vector<Cell> cell_;
+  std::vector<std::int32_t> out_, in_;
+  std::vector<std::uint8_t> out_count_, in_count_;
+};
+
+class GoalDistances {
+ public:
+  static constexpr std::uint32_t kUnreachable = 0xFFFFFFFFu;
+
+  // goals: dense ids (MoveTable::id) of the robots' goals. With goal_penalty > 0, entering
+  // another robot's goal costs 1 + goal_penalty: under `stay` those cells end up occupied, and
+  // a way round them is worth some extra moves (the distances then come from a lazy Dijkstra).
+  GoalDistances(const MoveTable& moves, std::vector<std::int32_t> goals, int goal_penalty = 0);
+
+  // Moves from dense cell v to robot i's goal, kUnreachable when there is no way.
+  std::uint32_t get(std::size_t i, std::int32_t v);
+  // Bytes the tables would take once every robot's is filled.
+  static std::size_t full_bytes(std::size_t robots, std::int32_t cells) {
+    return robots * static_cast<std::size_t>(cells) * sizeof(std::uint32_t);
+  }
+
+ private:
+  struct Table {
+    std::vector<std::uint32_t> dist;
+    std::vector<std::int32_t> queue;          // BFS order (no penalty)
+    std::size_t head = 0;
+    std::vector<std::uint64_t> heap;          // (distance << 32 | cell), Dijkstra (penalty)
+    std::vector<std::uint8_t> settled;
+  };
+  std::uint32_t get_weighted(std::size_t i, std::int32_t v);
+
+  const MoveTable* moves_;
+  std::vector<std::int32_t> goals_;
+  int goal_penalty_;
+  std::vector<std::uint8_t> is_goal_;  // per dense cell
+  std::vector<Table> tables_;
+};
+
+}  // namespace tracs

@@ -1,0 +1,97 @@
+#include "tracs/goal_distances.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace tracs {
+
+MoveTable::MoveTable(const RoutingGraph& graph) {
+  const Grid& grid = graph.grid();
+  id_.assign(grid.size(), -1);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (!grid.is_free(c)) continue;
+    id_[c] = static_cast<std::int32_t>(cell_.size());
+    cell_.push_back(c);
+  }
+  const std::size_t n = cell_.size();
+  out_.assign(4 * n, -1);
+  in_.assign(4 * n, -1);
+  out_count_.assign(n, 0);
+  in_count_.assign(n, 0);
+  for (std::size_t v = 0; v < n; ++v) {
+    for (Move m : kMoves) {
+      if (!(graph.moves(cell_[v]) & m)) continue;
+      const Cell to = grid.step(cell_[v], m);
+      if (to == kNoCell || !graph.allows(cell_[v], to)) continue;
+      const std::int32_t u = id_[to];
+      out_[4 * v + out_count_[v]++] = u;
+      in_[4 * static_cast<std::size_t>(u) + in_count_[u]++] = static_cast<std::int32_t>(v);
+    }
+  }
+}
+
+GoalDistances::GoalDistances(const MoveTable& moves, std::vector<std::int32_t> goals, int goal_penalty)
+    : moves_(&moves), goals_(std::move(goals)), goal_penalty_(std::max(0, goal_penalty)),
+      tables_(goals_.size()) {
+  if (goal_penalty_ == 0) return;
+  is_goal_.assign(static_cast<std::size_t>(moves.size()), 0);
+  for (std::int32_t g : goals_) is_goal_[g] = 1;
+}
+
+// Dijkstra over the moves into each cell (costs 1, or 1 + goal_penalty into another robot's
+// goal), run only until v is settled and resumed on the next query.
+std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
+  Table& t = tables_[i];
+  const auto greater = std::greater<std::uint64_t>();
+  if (t.dist.empty()) {
+    t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
+    t.settled.assign(static_cast<std::size_t>(moves_->size()), 0);
+    t.dist[goals_[i]] = 0;
+    t.heap.push_back(static_cast<std::uint64_t>(goals_[i]));
+  }
+  while (!t.settled[v] && !t.heap.empty()) {
+    std::pop_heap(t.heap.begin(), t.heap.end(), greater);
+    const std::uint64_t top = t.heap.back();
+    t.heap.pop_back();
+    const auto u = static_cast<std::int32_t>(top & 0xFFFFFFFFu);
+    const auto d = static_cast<std::uint32_t>(top >> 32);
+    if (t.settled[u] || d != t.dist[u]) continue;
+    t.settled[u] = 1;
+    // The move p -> u costs 1, more when u is another robot's goal.
+    const std::uint32_t w = 1 + (is_goal_[u] && u != goals_[i] ? static_cast<std::uint32_t>(goal_penalty_) : 0);
+    for (std::int32_t p : moves_->in(u)) {
+      if (t.settled[p] || t.dist[p] <= d + w) continue;
+      t.dist[p] = d + w;
+      t.heap.push_back((static_cast<std::uint64_t>(d + w) << 32) | static_cast<std::uint32_t>(p));
+      std::push_heap(t.heap.begin(), t.heap.end(), greater);
+    }
+  }
+  return t.settled[v] ? t.dist[v] : kUnreachable;
+}
+
+std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
+  if (v == goals_[i]) return 0;  // without a table: most robots only ever ask this
+  Table& t = tables_[i];
+  if (goal_penalty_ > 0) return get_weighted(i, v);
+  if (t.dist.empty()) {
+    t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
+    t.queue.reserve(static_cast<std::size_t>(moves_->size()));
+    t.dist[goals_[i]] = 0;
+    t.queue.push_back(goals_[i]);
+  }
+  if (t.dist[v] != kUnreachable) return t.dist[v];
+  // Go on with the backward BFS until v is labelled or everything reachable is.
+  while (t.head < t.queue.size()) {
+    const std::int32_t u = t.queue[t.head++];
+    const std::uint32_t d = t.dist[u] + 1;
+    for (std::int32_t p : moves_->in(u)) {
+      if (t.dist[p] != kUnreachable) continue;
+      t.dist[p] = d;
+      t.queue.push_back(p);
+    }
+    if (t.dist[v] != kUnreachable) return t.dist[v];
+  }
+  return kUnreachable;
+}
+
+}  // namespace tracs

@@ -1,0 +1,142 @@
+#include "tracs/pibt.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace tracs {
+namespace {
+constexpr std::uint32_t kDemanded = GoalDistances::kUnreachable - 1;
+}  // namespace
+
+Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals,
+           Variant variant, std::uint64_t seed)
+    : moves_(&moves),
+      dist_(&dist),
+      goals_(std::move(goals)),
+      variant_(variant),
+      rng_(seed),
+      occ_now_(static_cast<std::size_t>(moves.size()), -1),
+      occ_next_(static_cast<std::size_t>(moves.size()), -1),
+      now_(goals_.size(), -1),
+      next_(goals_.size(), -1),
+      tie_(static_cast<std::size_t>(moves.size())),
+      demand_(static_cast<std::size_t>(moves.size()), 0) {
+  for (double& t : tie_) t = rng_.uniform();
+}
+
+void Pibt::clear() {
+  for (std::int32_t v : touched_) occ_now_[v] = occ_next_[v] = -1;
+  touched_.clear();
+}
+
+bool Pibt::step(const Config& from, std::span<const std::pair<std::int32_t, std::int32_t>> fixed,
+                std::span<const std::int32_t> order, Config& to) {
+  clear();
+  const std::size_t n = goals_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int32_t v = from[i];
+    // A vanish robot on its goal leaves the floor: it holds no cell from now on.
+    if (v != kGone && variant_ == Variant::kVanish && v == goals_[i]) v = kGone;
+    now_[i] = v;
+    next_[i] = v == kGone ? kGone : -1;
+    if (v == kGone) continue;
+    occ_now_[v] = static_cast<std::int32_t>(i);
+    touched_.push_back(v);
+  }
+  if (variant_ == Variant::kStay) mark_demand();
+  for (const auto& [i, u] : fixed) {
+    if (now_[i] == kGone) continue;
+    if (occ_next_[u] >= 0) return false;  // vertex conflict between two pins
+    const std::int32_t k = occ_now_[u];
+    if (k >= 0 && k != i && next_[k] == now_[i]) return false;  // swap between two pins
+    next_[i] = u;
+    occ_next_[u] = i;
+    touched_.push_back(u);
+  }
+  for (std::int32_t i : order) {
+    if (next_[i] == -1 && !push(i)) return false;
+  }
+  to.assign(next_.begin(), next_.end());
+  return true;
+}
+
+// Every robot off its goal follows its distances greedily to the goal; the cells passed (not
+// the goal itself) are in demand this step.
+void Pibt::mark_demand() {
+  if (++stamp_ == 0) {
+    std::fill(demand_.begin(), demand_.end(), 0);
+    stamp_ = 1;
+  }
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    std::int32_t v = now_[i];
+    if (v == kGone || v == goals_[i]) continue;
+    std::uint32_t d = dist_->get(i, v);
+    // Bounded: each hop lowers the distance; a penalty-weighted hop lowers it by more than 1.
+    for (std::size_t hop = 0; d != 0 && d != GoalDistances::kUnreachable && hop < demand_.size(); ++hop) {
+      std::int32_t best = -1;
+      std::uint32_t best_d = d;
+      for (std::int32_t u : moves_->out(v)) {
+        const std::uint32_t du = dist_->get(i, u);
+        if (du < best_d) {
+          best_d = du;
+          best = u;
+        }
+      }
+      if (best < 0 || best == goals_[i]) break;
+      demand_[best] = stamp_;
+      v = best;
+      d = best_d;
+    }
+  }
+}
+
+bool Pibt::push(std::int32_t i) {
+  const std::int32_t v = now_[i];
+  if (v == goals_[i] && occ_next_[v] < 0) {  // on its goal and nobody wants it: stay
+    next_[i] = v;
+    occ_next_[v] = i;
+    touched_.push_back(v);
+    return true;
+  }
+  std::array<std::int32_t, 5> cand{};
+  std::size_t k = 0;
+  for (std::int32_t u : moves_->out(v)) cand[k++] = u;
+  cand[k++] = v;
+  // Closest to the goal first; among equals, a cell nobody stands on, then a fixed random order.
+  std::array<std::uint32_t, 5> d{};
+  for (std::size_t c = 0; c < k; ++c) {
+    d[c] = dist_->get(static_cast<std::size_t>(i), cand[c]);
+    // Onto a goal someone still has to pass: only when pushed (after staying, in the order) -
+    // unless that someone is behind us, when waiting would only block it.
+    if (cand[c] == goals_[i] && cand[c] != v && demand_[cand[c]] == stamp_ && demand_[v] != stamp_) {
+      d[c] = kDemanded;
+    }
+  }
+  std::array<std::size_t, 5> idx{0, 1, 2, 3, 4};
+  std::sort(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(k), [&](std::size_t a, std::size_t b) {
+    if (d[a] != d[b]) return d[a] < d[b];
+    const bool oa = occ_now_[cand[a]] >= 0, ob = occ_now_[cand[b]] >= 0;
+    if (oa != ob) return ob;
+    return tie_[cand[a]] < tie_[cand[b]];
+  });
+  for (std::size_t c = 0; c < k; ++c) {
+    const std::int32_t u = cand[idx[c]];
+    if (d[idx[c]] == GoalDistances::kUnreachable) continue;
+    if (occ_next_[u] >= 0) continue;
+    const std::int32_t j = occ_now_[u];
+    if (j >= 0 && next_[j] == v) continue;  // would swap with j
+    next_[i] = u;
+    occ_next_[u] = i;
+    touched_.push_back(u);
+    if (j < 0 || u == v) return true;
+    if (next_[j] == -1 && !push(j)) continue;  // j could not make way: try the next cell
+    return true;
+  }
+  // Nowhere to go: stay (a robot that pushed us will try its next choice).
+  next_[i] = v;
+  occ_next_[v] = i;
+  touched_.push_back(v);
+  return false;
+}
+
+}  // namespace tracs

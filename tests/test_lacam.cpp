@@ -1,0 +1,198 @@
+// LaCAM + PIBT over the routing graph (lacam.hpp, pibt.hpp, goal_distances.hpp), and the
+// planner handing the scheduler's unfinished runs to it. Every plan goes through check_plan
+// (conflicts, swaps, allowed moves, goal variant).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "scheduler_test_util.hpp"
+#include "trap_maps.hpp"
+#include "tracs/goal_distances.hpp"
+#include "tracs/lacam.hpp"
+#include "tracs/planner.hpp"
+
+namespace tracs {
+namespace {
+
+using testutil::aisles;
+using testutil::at;
+using testutil::lane;
+using testutil::lane_crossing;
+using testutil::Ring;
+
+LacamResult search(const RoutingGraph& g, const Instance& inst, Variant v, LacamOptions o = {},
+                   const Termination& stop = Termination(30, 100000)) {
+  o.variant = v;
+  LacamResult res = lacam_solve(g, inst.starts, inst.goals, o, stop);
+  if (res.status == PlanStatus::kSolved) {
+    const auto errors = testutil::check_plan(g, inst, Solution{v, res.paths});
+    EXPECT_TRUE(errors.empty()) << errors.front();
+  }
+  return res;
+}
+
+TEST(GoalDistances, FollowTheOneWayRing) {
+  Ring ring;
+  const MoveTable moves(ring.graph);
+  GoalDistances d(moves, {moves.id(ring.cells[0])});
+  const std::size_t n = ring.cells.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_EQ(d.get(0, moves.id(ring.cells[k])), (n - k) % n) << "cell " << k;
+  }
+}
+
+TEST(GoalDistances, PenaltyPrefersTheWayRoundAnotherGoal) {
+  // A 3x3 block, all moves allowed: from (0,1) to (2,1) the straight way runs over (1,1),
+  // robot 1's goal; with a penalty the way round (three or four moves) is cheaper.
+  const Grid grid = testutil::grid_from({"...", "...", "..."});
+  const RoutingGraph g = RoutingGraph::from_moves(grid, std::vector<std::uint8_t>(9, kAllMoves));
+  const MoveTable moves(g);
+  const std::vector<std::int32_t> goals = {moves.id(at(grid, 2, 1)), moves.id(at(grid, 1, 1))};
+  GoalDistances plain(moves, goals);
+  GoalDistances penal(moves, goals, 5);
+  EXPECT_EQ(plain.get(0, moves.id(at(grid, 0, 1))), 2u);
+  EXPECT_EQ(penal.get(0, moves.id(at(grid, 0, 1))), 4u);  // (0,0) (1,0) (2,0) (2,1)
+  EXPECT_EQ(penal.get(0, moves.id(at(grid, 1, 1))), 1u);  // leaving a goal costs nothing extra
+}
+
+TEST(Lacam, SingleRobotDrivesRoundTheRing) {
+  Ring ring;
+  Instance inst;
+  inst.starts = {ring.cells[0]};
+  inst.goals = {ring.cells[10]};
+  const LacamResult res = search(ring.graph, inst, Variant::kStay);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const std::vector<Cell> expected(ring.cells.begin(), ring.cells.begin() + 11);
+  EXPECT_EQ(res.paths[0], expected);
+}
+
+TEST(Lacam, FullRingRotatesInThreeSteps) {
+  Ring ring;
+  Instance inst;
+  const std::size_t n = ring.cells.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    inst.starts.push_back(ring.cells[k]);
+    inst.goals.push_back(ring.cells[(k + 3) % n]);
+  }
+  for (Variant v : {Variant::kStay, Variant::kVanish}) {
+    const LacamResult res = search(ring.graph, inst, v);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(res.paths[i].size(), 4u) << "robot " << i;
+  }
+}
+
+TEST(Lacam, ExhaustsTheConfigurationsWhenNoPlanExists) {
+  const Grid grid = testutil::grid_from({"..."});
+  const RoutingGraph g = RoutingGraph::from_moves(grid, std::vector<std::uint8_t>(3, kEast | kWest));
+  Instance inst;
+  inst.starts = {at(grid, 0, 0), at(grid, 2, 0)};
+  inst.goals = {at(grid, 2, 0), at(grid, 0, 0)};
+  const LacamResult res = search(g, inst, Variant::kStay);
+  EXPECT_EQ(res.status, PlanStatus::kNoRoute);
+  EXPECT_NE(res.message.find("no configuration sequence"), std::string::npos) << res.message;
+  EXPECT_LE(res.stats.nodes, 6u);  // two robots on three cells
+}
+
+TEST(Lacam, AllGoalsInOneAisleBothVariants) {
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  Instance inst;
+  for (int x = 1; x <= 10; ++x) {
+    inst.goals.push_back(at(grid, x, 2));
+    inst.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
+  }
+  for (Variant v : {Variant::kStay, Variant::kVanish}) {
+    const LacamResult res = search(g, inst, v);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
+  }
+}
+
+TEST(Lacam, SameSeedSamePlan) {
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  const Instance inst = random_instance(grid, 8, 7);
+  LacamOptions o;
+  o.seed = 3;
+  const LacamResult a = search(g, inst, Variant::kStay, o);
+  const LacamResult b = search(g, inst, Variant::kStay, o);
+  ASSERT_EQ(a.status, PlanStatus::kSolved) << a.message;
+  EXPECT_EQ(a.paths, b.paths);
+}
+
+TEST(Lacam, LimitsEndTheSearchWithAStatus) {
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  const Instance inst = random_instance(grid, 20, 7);
+  LacamOptions few;
+  few.max_nodes = 2;
+  const LacamResult nodes = search(g, inst, Variant::kStay, few);
+  EXPECT_EQ(nodes.status, PlanStatus::kNoProgress);
+  EXPECT_NE(nodes.message.find("2 nodes"), std::string::npos) << nodes.message;
+
+  Ring ring;
+  Instance far;
+  far.starts = {ring.cells[0]};
+  far.goals = {ring.cells[10]};
+  const LacamResult steps = search(ring.graph, far, Variant::kStay, {}, Termination(0, 5));
+  EXPECT_EQ(steps.status, PlanStatus::kStepLimit) << steps.message;
+
+  const Termination passed(1e-6, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const LacamResult late = search(g, inst, Variant::kStay, {}, passed);
+  EXPECT_EQ(late.status, PlanStatus::kTimeLimit) << late.message;
+}
+
+// The issue-4 traps under stay, through the whole planner: scheduler first, the search for
+// whatever it leaves.
+PlanResult plan(const RoutingGraph& g, const Instance& inst, PlanOptions o = {}) {
+  o.time_limit_s = 30;
+  PlanResult res = solve(g, inst, o);
+  const auto errors = testutil::check_plan(g, inst, res.solution, res.status == PlanStatus::kSolved);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  if (res.status == PlanStatus::kSolved) {
+    EXPECT_TRUE(res.metrics.validated);
+    EXPECT_EQ(res.metrics.success_rate, 1.0);
+  }
+  return res;
+}
+
+TEST(PlannerTraps, TwoWayLaneEnteredFromBothEndsStay) {
+  Grid grid;
+  const RoutingGraph g = lane(grid);
+  const PlanResult res = plan(g, lane_crossing(grid));
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  EXPECT_TRUE(res.metrics.finisher.used);  // the scheduler alone stops (EdgeSchedulerTraps)
+  EXPECT_GT(res.metrics.finisher.unfinished, 0u);
+
+  PlanOptions alone;
+  alone.finish_with_search = false;
+  const PlanResult without = plan(g, lane_crossing(grid), alone);
+  EXPECT_EQ(without.status, PlanStatus::kNoProgress);
+  EXPECT_FALSE(without.metrics.finisher.used);
+}
+
+TEST(PlannerTraps, ParkedRobotInOneWayAisleAllGoalsInOneAisleFullRing) {
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  Instance parked;
+  parked.starts = {at(grid, 1, 2), at(grid, 0, 2), at(grid, 0, 3), at(grid, 0, 4)};
+  parked.goals = {at(grid, 2, 2), at(grid, 8, 2), at(grid, 9, 2), at(grid, 4, 2)};
+  EXPECT_EQ(plan(g, parked).status, PlanStatus::kSolved);
+  Instance one_aisle;
+  for (int x = 1; x <= 10; ++x) {
+    one_aisle.goals.push_back(at(grid, x, 2));
+    one_aisle.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
+  }
+  EXPECT_EQ(plan(g, one_aisle).status, PlanStatus::kSolved);
+  Ring ring;
+  Instance full;
+  for (std::size_t k = 0; k < ring.cells.size(); ++k) {
+    full.starts.push_back(ring.cells[k]);
+    full.goals.push_back(ring.cells[(k + 3) % ring.cells.size()]);
+  }
+  EXPECT_EQ(plan(ring.graph, full).status, PlanStatus::kSolved);
+}
+
+}  // namespace
+}  // namespace tracs
