@@ -98,10 +98,17 @@ Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts,
       rng_(options.seed ^ 0x5DEECE66DULL) {}
 
 bool Search::is_goal(const Config& c) const {
+  const bool partial = !opt_.required.empty();
+  std::size_t extra = 0;
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (!at_rest(i, c)) return false;
+    const bool rest = at_rest(i, c);
+    if (partial && !opt_.required[i]) {
+      extra += rest;
+    } else if (!rest) {
+      return false;
+    }
   }
-  return true;
+  return !partial || extra >= opt_.extra;
 }
 
 Node* Search::make_node(Config c, Node* parent) {

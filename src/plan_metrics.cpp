@@ -84,6 +84,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                    {"from_step", f.from_step},
                    {"steps", f.steps},
                    {"unfinished", f.unfinished},
+                   {"stages", f.stages},
                    {"nodes", f.stats.nodes},
                    {"revisits", f.stats.revisits},
                    {"ms", f.ms}};

@@ -29,24 +29,32 @@ void finish_by_search(const RoutingGraph& graph, const Instance& inst, const Pla
   lo.variant = options.variant;
   report = finish_with_lacam(graph, inst.goals, sched.solution.paths, lo, stop);
   if (!report.used) return;
-  if (report.status != PlanStatus::kSolved) {
-    sched.message += fmt::format("; the configuration search from step {} ({} robots unfinished) "
-                                 "ended {} after {} nodes",
-                                 report.from_step, report.unfinished, to_string(report.status),
-                                 report.stats.nodes);
-    if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
-    return;
-  }
-  sched.status = PlanStatus::kSolved;
-  sched.message.clear();
+  // Finish steps from the joined paths (a failed search still leaves a longer valid prefix):
+  // stay, the last arrival on the goal; vanish, the step on it.
+  std::size_t left = 0;
   for (std::size_t i = 0; i < inst.size(); ++i) {
     const auto& p = sched.solution.paths[i];
     auto t = static_cast<std::int64_t>(p.size()) - 1;
+    if (p.empty() || p.back() != inst.goals[i]) {
+      sched.finish[i] = -1;
+      ++left;
+      continue;
+    }
     if (options.variant == Variant::kStay) {
       while (t > 0 && p[static_cast<std::size_t>(t) - 1] == inst.goals[i]) --t;
     }
     sched.finish[i] = t;
   }
+  if (report.status == PlanStatus::kSolved) {
+    sched.status = PlanStatus::kSolved;
+    sched.message.clear();
+    return;
+  }
+  sched.message += fmt::format("; the configuration search from step {} ({} robots unfinished) ran "
+                               "{} stages, {} nodes, and ended {} with {} robots unfinished",
+                               report.from_step, report.unfinished, report.stages,
+                               report.stats.nodes, to_string(report.status), left);
+  if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
 }
 
 // Attempt k > 0 of a stay run re-runs the scheduler with one setting changed: its stuck states

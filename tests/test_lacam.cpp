@@ -11,6 +11,7 @@
 #include "tracs/goal_distances.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/planner.hpp"
+#include "tracs/validator.hpp"
 
 namespace tracs {
 namespace {
@@ -26,8 +27,10 @@ LacamResult search(const RoutingGraph& g, const Instance& inst, Variant v, Lacam
   o.variant = v;
   LacamResult res = lacam_solve(g, inst.starts, inst.goals, o, stop);
   if (res.status == PlanStatus::kSolved) {
-    const auto errors = testutil::check_plan(g, inst, Solution{v, res.paths});
+    const Solution plan{v, res.paths};
+    const auto errors = testutil::check_plan(g, inst, plan);
     EXPECT_TRUE(errors.empty()) << errors.front();
+    EXPECT_TRUE(validate_solution(g.grid(), inst, plan).valid);  // the validator users run too
   }
   return res;
 }

@@ -31,6 +31,11 @@ struct LacamOptions {
   // Extra cost of entering another robot's goal in the distances PIBT ranks cells by (stay):
   // robots go round cells that will be parked on when the way round is short.
   int goal_penalty = 16;
+  // A partial target: when `required` is not empty, the search ends at the first configuration
+  // in which every robot with required[i] != 0 is at rest (on its goal, or gone under vanish)
+  // and at least `extra` of the others are too.
+  std::vector<std::uint8_t> required;
+  std::size_t extra = 0;
 };
 
 struct LacamStats {
@@ -60,6 +65,7 @@ struct FinishReport {
   PlanStatus status = PlanStatus::kSolved;
   std::int64_t from_step = 0;      // the step the search started from
   std::int64_t steps = 0;          // steps it appended
+  int stages = 0;                  // searches run (each brings at least one more robot home)
   std::size_t unfinished = 0;      // robots not at their goal when it started
   LacamStats stats;
   double ms = 0;
@@ -67,9 +73,10 @@ struct FinishReport {
 
 // Continues `paths` (a valid timed prefix under `options.variant`: stay paths end where the
 // robot stands, vanish paths of robots that left end on their goals) from the configuration at
-// its last step, and appends the search's plan when it finds one. On success every robot ends
-// at its goal; otherwise `paths` is left as it was. `stop` bounds the search (its step limit
-// counts from step 0 of the prefix).
+// its last step, in stages: each search brings at least one more robot to rest and keeps those
+// already there, and its plan is appended. On success every robot ends at its goal; otherwise
+// `paths` is a longer valid prefix (the stages that succeeded). `stop` bounds the searches
+// (its step limit counts from step 0 of the prefix).
 FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell>& goals,
                                std::vector<std::vector<Cell>>& paths, const LacamOptions& options,
                                const Termination& stop);
