@@ -28,9 +28,12 @@ LacamResult search(const RoutingGraph& g, const Instance& inst, Variant v, Lacam
   LacamResult res = lacam_solve(g, inst.starts, inst.goals, o, stop);
   if (res.status == PlanStatus::kSolved) {
     const Solution plan{v, res.paths};
-    const auto errors = testutil::check_plan(g, inst, plan);
+    const bool complete = o.required.empty();  // a partial target leaves robots off their goals
+    const auto errors = testutil::check_plan(g, inst, plan, complete);
     EXPECT_TRUE(errors.empty()) << errors.front();
-    EXPECT_TRUE(validate_solution(g.grid(), inst, plan).valid);  // the validator users run too
+    if (complete) {
+      EXPECT_TRUE(validate_solution(g.grid(), inst, plan).valid);  // the check users run too
+    }
   }
   return res;
 }
@@ -83,6 +86,28 @@ TEST(Lacam, FullRingRotatesInThreeSteps) {
     ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
     for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(res.paths[i].size(), 4u) << "robot " << i;
   }
+}
+
+TEST(Lacam, PartialTargetEndsWhenOneMoreRobotIsHome) {
+  // Robot 0 needs 2 moves, robot 1 needs 8: with robot 0 required and one more robot asked
+  // for, the search ends when both are home; with nobody required and one asked for, at step 2.
+  Ring ring;
+  Instance inst;
+  inst.starts = {ring.cells[0], ring.cells[4]};
+  inst.goals = {ring.cells[2], ring.cells[0]};
+  LacamOptions o;
+  o.required = {0, 0};
+  o.extra = 1;
+  const LacamResult first = search(ring.graph, inst, Variant::kStay, o);
+  ASSERT_EQ(first.status, PlanStatus::kSolved) << first.message;
+  EXPECT_EQ(first.paths[0].size(), 3u);
+  EXPECT_EQ(first.paths[0].back(), inst.goals[0]);
+  EXPECT_NE(first.paths[1].back(), inst.goals[1]);
+  o.required = {1, 0};
+  const LacamResult both = search(ring.graph, inst, Variant::kStay, o);
+  ASSERT_EQ(both.status, PlanStatus::kSolved) << both.message;
+  EXPECT_EQ(both.paths[1].back(), inst.goals[1]);
+  EXPECT_EQ(both.paths[0].back(), inst.goals[0]);
 }
 
 TEST(Lacam, ExhaustsTheConfigurationsWhenNoPlanExists) {
