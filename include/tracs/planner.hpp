@@ -49,8 +49,10 @@ struct PlanOptions {
   bool finish_with_search = true;
   LacamOptions lacam;          // its variant is taken from above
   // With the search behind it, the scheduler's livelock bound (steps without a new robot
-  // finished) is this many steps instead of 8 x (width + height) + 512; 0 keeps that.
-  int handover_steps = 0;
+  // finished) is this many steps instead of 8 x (width + height) + 512; 0 keeps that. Handing
+  // over early keeps the scheduler's slow tail out of the plan (warehouse-10-20-10-2-1, N=500,
+  // random-1..25: 24 solved either way, median flowtime/LB 2.46 with 256 against 2.85).
+  int handover_steps = 256;
   // stay: when scheduler + search end unsolved, up to this many attempts in all, each with one
   // scheduler setting changed (planner.cpp, attempt_options); 1: no retry, at most 4.
   int attempts = 4;
