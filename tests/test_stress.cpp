@@ -1,7 +1,8 @@
 // The CI-sized stress run (issue 6): random warehouses x fleets x parameters through plan +
 // the independent validator in forked children. No invalid plan, no crash, no hang; unsolved
-// runs are allowed but counted. 200 runs in the release builds (about 3 s), 40 under the
-// sanitizers; TRACS_STRESS_COUNT overrides.
+// runs are allowed but counted. 200 runs in the release builds (about 15 s: an unsolved stay
+// run ends only after the search and its retries), 40 under the sanitizers;
+// TRACS_STRESS_COUNT overrides.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
