@@ -30,6 +30,13 @@ void append(std::vector<std::vector<Cell>>& paths, const std::vector<std::vector
   }
 }
 
+void account(FinishReport& rep, const LacamResult& res) {
+  rep.stats.nodes += res.stats.nodes;
+  rep.stats.expansions += res.stats.expansions;
+  rep.stats.revisits += res.stats.revisits;
+  ++rep.stages;
+}
+
 }  // namespace
 
 FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell>& goals,
@@ -74,11 +81,8 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
       seconds = std::max(1e-6, std::chrono::duration<double>(*stop.deadline() - std::chrono::steady_clock::now()).count());
     }
     LacamResult res = lacam_solve(graph, here, goals, stage, Termination(seconds, left_steps));
+    account(rep, res);
     rep.status = res.status;
-    rep.stats.nodes += res.stats.nodes;
-    rep.stats.expansions += res.stats.expansions;
-    rep.stats.revisits += res.stats.revisits;
-    ++rep.stages;
     if (res.status != PlanStatus::kSolved) break;
     append(paths, res.paths, last, vanish);
   }

@@ -113,12 +113,16 @@ bool Pibt::push(std::int32_t i) {
     }
   }
   std::array<std::size_t, 5> idx{0, 1, 2, 3, 4};
-  std::sort(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(k), [&](std::size_t a, std::size_t b) {
+  const auto before = [&](std::size_t a, std::size_t b) {
     if (d[a] != d[b]) return d[a] < d[b];
     const bool oa = occ_now_[cand[a]] >= 0, ob = occ_now_[cand[b]] >= 0;
     if (oa != ob) return ob;
     return tie_[cand[a]] < tie_[cand[b]];
-  });
+  };
+  // Insertion sort of at most five (std::sort here trips GCC 12's -Warray-bounds under ASan).
+  for (std::size_t c = 1; c < k; ++c) {
+    for (std::size_t e = c; e > 0 && before(idx[e], idx[e - 1]); --e) std::swap(idx[e], idx[e - 1]);
+  }
   for (std::size_t c = 0; c < k; ++c) {
     const std::int32_t u = cand[idx[c]];
     if (d[idx[c]] == GoalDistances::kUnreachable) continue;
