@@ -44,6 +44,7 @@ std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
   Table& t = tables_[i];
   const auto greater = std::greater<std::uint64_t>();
   if (t.dist.empty()) {
+    ++started_;
     t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
     t.settled.assign(static_cast<std::size_t>(moves_->size()), 0);
     t.dist[goals_[i]] = 0;
@@ -74,6 +75,7 @@ std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
   Table& t = tables_[i];
   if (goal_penalty_ > 0) return get_weighted(i, v);
   if (t.dist.empty()) {
+    ++started_;
     t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
     t.queue.reserve(static_cast<std::size_t>(moves_->size()));
     t.dist[goals_[i]] = 0;

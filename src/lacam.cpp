@@ -61,7 +61,8 @@ class Search {
   LacamResult extract(const Node* goal) const;
   // Memory held: per node its configuration, priorities, order and tree; per constraint 20 B.
   std::size_t bytes_used() const {
-    return stats_.nodes * (goals_.size() * 12 + 768) + pool_.size() * (sizeof(Constraint) + 4);
+    return stats_.nodes * (goals_.size() * 12 + 768) + pool_.size() * (sizeof(Constraint) + 4) +
+           dist_.bytes();
   }
 
   const Termination* stop_;
@@ -175,6 +176,17 @@ void Search::pins_of(std::int32_t c, Pins& out) const {
 LacamResult Search::run() {
   LacamResult res;
   const std::size_t max_bytes = opt_.max_memory_mb * (std::size_t{1} << 20);
+  // Every robot off its goal needs a distance table from the first step on (PIBT's demand
+  // marks): refuse at once when those alone would pass the memory bound.
+  std::size_t away = 0;
+  for (std::size_t i = 0; i < start_.size(); ++i) away += start_[i] != kGone && start_[i] != goals_[i];
+  if (away * dist_.table_bytes() > max_bytes / 2) {
+    res.status = PlanStatus::kNoProgress;
+    res.message = fmt::format("no_progress: the configuration search needs about {} MB of distance "
+                              "tables for {} robots off their goals, more than half its {} MB",
+                              (away * dist_.table_bytes()) >> 20, away, opt_.max_memory_mb);
+    return res;
+  }
   std::vector<Node*> open{make_node(start_, nullptr)};
   bool cut_by_steps = false;
   Config next;

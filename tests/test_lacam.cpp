@@ -158,6 +158,12 @@ TEST(Lacam, LimitsEndTheSearchWithAStatus) {
   EXPECT_EQ(nodes.status, PlanStatus::kNoProgress);
   EXPECT_NE(nodes.message.find("2 nodes"), std::string::npos) << nodes.message;
 
+  LacamOptions tiny;
+  tiny.max_memory_mb = 0;  // not even one distance table fits
+  const LacamResult memory = search(g, inst, Variant::kStay, tiny);
+  EXPECT_EQ(memory.status, PlanStatus::kNoProgress);
+  EXPECT_NE(memory.message.find("distance tables"), std::string::npos) << memory.message;
+
   Ring ring;
   Instance far;
   far.starts = {ring.cells[0]};

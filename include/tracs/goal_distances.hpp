@@ -46,10 +46,12 @@ class GoalDistances {
 
   // Moves from dense cell v to robot i's goal, kUnreachable when there is no way.
   std::uint32_t get(std::size_t i, std::int32_t v);
-  // Bytes the tables would take once every robot's is filled.
-  static std::size_t full_bytes(std::size_t robots, std::int32_t cells) {
-    return robots * static_cast<std::size_t>(cells) * sizeof(std::uint32_t);
+  // Bytes of one robot's table once started (distances, and the settled flags with a penalty).
+  std::size_t table_bytes() const {
+    return static_cast<std::size_t>(moves_->size()) * (sizeof(std::uint32_t) + (goal_penalty_ > 0 ? 1 : 0));
   }
+  // Bytes held by the tables started so far.
+  std::size_t bytes() const { return started_ * table_bytes(); }
 
  private:
   struct Table {
@@ -66,6 +68,7 @@ class GoalDistances {
   int goal_penalty_;
   std::vector<std::uint8_t> is_goal_;  // per dense cell
   std::vector<Table> tables_;
+  std::size_t started_ = 0;
 };
 
 }  // namespace tracs
