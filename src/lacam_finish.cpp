@@ -50,7 +50,9 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
   LacamOptions stage = options;
   stage.required.assign(n, 0);
   stage.extra = 1;
-  for (int round = 0;; ++round) {
+  // Each stage leaves strictly more robots at rest, so there are at most n of them.
+  bool done = false;
+  for (std::size_t round = 0; round <= n; ++round) {
     const std::int64_t last = last_step(paths);
     std::vector<Cell> here(n, kNoCell);
     std::size_t unfinished = 0;
@@ -68,7 +70,10 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
       unfinished += !rest;
     }
     if (round == 0) rep.unfinished = unfinished;
-    if (unfinished == 0) break;
+    if (unfinished == 0) {
+      done = true;
+      break;
+    }
     rep.used = true;
     if (stop.time_up()) {
       rep.status = PlanStatus::kTimeLimit;
@@ -85,7 +90,12 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
     rep.status = res.status;
     if (res.status != PlanStatus::kSolved) break;
     append(paths, res.paths, last, vanish);
+    if (last_step(paths) == last) {  // cannot happen (the start is never a stage's target)
+      rep.status = PlanStatus::kNoProgress;
+      break;
+    }
   }
+  if (!done && rep.status == PlanStatus::kSolved) rep.status = PlanStatus::kNoProgress;
   rep.steps = last_step(paths) - rep.from_step;
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return rep;
