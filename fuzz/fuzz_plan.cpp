@@ -82,6 +82,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   opt.router.radius = in.next() % 16;
   opt.time_limit_s = 5;  // the step limit (64 x (w + h) + 1000) ends runs long before this
   opt.validate = false;  // checked below, independently
+  // Keep each run short on these tiny maps: the configuration search's cost grows faster than
+  // its node count (20,000 nodes on a full 4x4 ring took 5 s under the sanitizers).
+  opt.lacam.max_nodes = 1000;
 
   const tracs::BuiltGraph built = tracs::build_routing_graph(grid);
   const tracs::PlanResult res = tracs::solve(built, inst, opt);

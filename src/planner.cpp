@@ -21,6 +21,50 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// Finish steps read off paths: stay, the last arrival on the goal; vanish, the step on it; -1
+// for a robot whose path ends elsewhere. Returns how many those are.
+std::size_t read_finish(const Instance& inst, Variant variant, const std::vector<std::vector<Cell>>& paths,
+                        std::vector<std::int64_t>& finish) {
+  finish.assign(inst.size(), -1);
+  std::size_t left = 0;
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    const auto& p = paths[i];
+    if (p.empty() || p.back() != inst.goals[i]) {
+      ++left;
+      continue;
+    }
+    auto t = static_cast<std::int64_t>(p.size()) - 1;
+    if (variant == Variant::kStay) {
+      while (t > 0 && p[static_cast<std::size_t>(t) - 1] == inst.goals[i]) --t;
+    }
+    finish[i] = t;
+  }
+  return left;
+}
+
+// The search on the whole problem, from the starts: when it has seen every configuration
+// reachable from where a scheduler run stopped, another run would most likely stop in an
+// equally closed space; this search either solves the instance or proves it has no plan.
+bool search_from_start(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                       const Termination& stop, ScheduleResult& out) {
+  LacamOptions lo = options.lacam;
+  lo.variant = options.variant;
+  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, lo, stop);
+  if (r.status == PlanStatus::kNoRoute) {
+    out.status = PlanStatus::kNoRoute;
+    out.message = fmt::format("no_route: no plan exists; the configuration search from the start "
+                              "saw all {} configurations reachable along the allowed moves",
+                              r.stats.nodes);
+    return true;
+  }
+  if (r.status != PlanStatus::kSolved) return false;
+  out = ScheduleResult{};
+  out.solution.variant = options.variant;
+  out.solution.paths = std::move(r.paths);
+  read_finish(inst, options.variant, out.solution.paths, out.finish);
+  return true;
+}
+
 // LaCAM from where the scheduler stopped; on success the run is solved and the finish steps
 // are read off the joined paths (stay: the last arrival; vanish: the step on the goal).
 void finish_by_search(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
@@ -29,22 +73,8 @@ void finish_by_search(const RoutingGraph& graph, const Instance& inst, const Pla
   lo.variant = options.variant;
   report = finish_with_lacam(graph, inst.goals, sched.solution.paths, lo, stop);
   if (!report.used) return;
-  // Finish steps from the joined paths (a failed search still leaves a longer valid prefix):
-  // stay, the last arrival on the goal; vanish, the step on it.
-  std::size_t left = 0;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto& p = sched.solution.paths[i];
-    auto t = static_cast<std::int64_t>(p.size()) - 1;
-    if (p.empty() || p.back() != inst.goals[i]) {
-      sched.finish[i] = -1;
-      ++left;
-      continue;
-    }
-    if (options.variant == Variant::kStay) {
-      while (t > 0 && p[static_cast<std::size_t>(t) - 1] == inst.goals[i]) --t;
-    }
-    sched.finish[i] = t;
-  }
+  // A failed search still leaves a longer valid prefix: finish steps from the joined paths.
+  const std::size_t left = read_finish(inst, options.variant, sched.solution.paths, sched.finish);
   if (report.status == PlanStatus::kSolved) {
     sched.status = PlanStatus::kSolved;
     sched.message.clear();
@@ -154,6 +184,10 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
       res.metrics.finisher = report;
     }
     if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
+    if (report.used && report.status == PlanStatus::kNoRoute) {
+      search_from_start(graph, inst, options, stop, best);
+      break;
+    }
   }
   res.status = best.status;
   res.message = std::move(best.message);

@@ -228,5 +228,18 @@ TEST(PlannerTraps, ParkedRobotInOneWayAisleAllGoalsInOneAisleFullRing) {
   EXPECT_EQ(plan(ring.graph, full).status, PlanStatus::kSolved);
 }
 
+TEST(PlannerTraps, ProvesThatAOneWayRingCannotReorderRobots) {
+  // On a one-way ring robots keep their cyclic order; these goals ask for another one. The
+  // scheduler stops, the search sees every configuration from there, then from the start.
+  Ring ring;
+  Instance inst;
+  inst.starts = {ring.cells[0], ring.cells[1], ring.cells[2]};
+  inst.goals = {ring.cells[1], ring.cells[0], ring.cells[5]};
+  const PlanResult res = plan(ring.graph, inst);
+  EXPECT_EQ(res.status, PlanStatus::kNoRoute) << res.message;
+  EXPECT_NE(res.message.find("no plan exists"), std::string::npos) << res.message;
+  EXPECT_EQ(res.metrics.attempts, 1);  // no scheduler retries once the space is known closed
+}
+
 }  // namespace
 }  // namespace tracs
