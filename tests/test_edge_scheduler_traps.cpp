@@ -25,12 +25,8 @@ ScheduleResult schedule(const RoutingGraph& g, const Instance& inst, SchedulerOp
 
 TEST(EdgeSchedulerTraps, FullRingRotates) {
   Ring ring;
-  Instance inst;
+  const Instance inst = testutil::ring_shift(ring, 3);
   const std::size_t n = ring.cells.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    inst.starts.push_back(ring.cells[k]);
-    inst.goals.push_back(ring.cells[(k + 3) % n]);
-  }
   for (Variant v : {Variant::kStay, Variant::kVanish}) {
     SchedulerOptions opt;
     opt.variant = v;
@@ -60,12 +56,7 @@ TEST(EdgeSchedulerTraps, VanishRobotStartingOnItsGoalLeavesAtOnce) {
 
 TEST(EdgeSchedulerTraps, FullRingRotatesUnderTightCapacity) {
   Ring ring;
-  Instance inst;
-  const std::size_t n = ring.cells.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    inst.starts.push_back(ring.cells[k]);
-    inst.goals.push_back(ring.cells[(k + 5) % n]);
-  }
+  const Instance inst = testutil::ring_shift(ring, 5);
   SchedulerOptions opt;
   opt.rho = 0.2;
   opt.headway = 2;
@@ -77,10 +68,7 @@ TEST(EdgeSchedulerTraps, FullRingRotatesUnderTightCapacity) {
 TEST(EdgeSchedulerTraps, ParkedRobotInOneWayAisleMakesWay) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
-  Instance inst;
-  inst.starts = {at(grid, 1, 2), at(grid, 0, 2), at(grid, 0, 3), at(grid, 0, 4)};
-  inst.goals = {at(grid, 2, 2), at(grid, 8, 2), at(grid, 9, 2), at(grid, 4, 2)};
-  const ScheduleResult res = schedule(g, inst, SchedulerOptions{});
+  const ScheduleResult res = schedule(g, testutil::parked_in_aisle(grid), SchedulerOptions{});
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   EXPECT_GT(res.stats.yields, 0);  // robot 0 parks first and must let the others through
 }
@@ -89,14 +77,9 @@ TEST(EdgeSchedulerTraps, AllGoalsInOneAisle) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
   for (Variant v : {Variant::kStay, Variant::kVanish}) {
-    Instance inst;
-    for (int x = 1; x <= 10; ++x) {
-      inst.goals.push_back(at(grid, x, 2));
-      inst.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
-    }
     SchedulerOptions opt;
     opt.variant = v;
-    const ScheduleResult res = schedule(g, inst, opt);
+    const ScheduleResult res = schedule(g, testutil::goals_in_one_aisle(grid), opt);
     ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
   }
 }

@@ -75,12 +75,8 @@ TEST(Lacam, SingleRobotDrivesRoundTheRing) {
 
 TEST(Lacam, FullRingRotatesInThreeSteps) {
   Ring ring;
-  Instance inst;
+  const Instance inst = testutil::ring_shift(ring, 3);
   const std::size_t n = ring.cells.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    inst.starts.push_back(ring.cells[k]);
-    inst.goals.push_back(ring.cells[(k + 3) % n]);
-  }
   for (Variant v : {Variant::kStay, Variant::kVanish}) {
     const LacamResult res = search(ring.graph, inst, v);
     ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
@@ -125,11 +121,7 @@ TEST(Lacam, ExhaustsTheConfigurationsWhenNoPlanExists) {
 TEST(Lacam, AllGoalsInOneAisleBothVariants) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
-  Instance inst;
-  for (int x = 1; x <= 10; ++x) {
-    inst.goals.push_back(at(grid, x, 2));
-    inst.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
-  }
+  const Instance inst = testutil::goals_in_one_aisle(grid);
   for (Variant v : {Variant::kStay, Variant::kVanish}) {
     const LacamResult res = search(g, inst, v);
     ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
@@ -209,23 +201,10 @@ TEST(PlannerTraps, TwoWayLaneEnteredFromBothEndsStay) {
 TEST(PlannerTraps, ParkedRobotInOneWayAisleAllGoalsInOneAisleFullRing) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
-  Instance parked;
-  parked.starts = {at(grid, 1, 2), at(grid, 0, 2), at(grid, 0, 3), at(grid, 0, 4)};
-  parked.goals = {at(grid, 2, 2), at(grid, 8, 2), at(grid, 9, 2), at(grid, 4, 2)};
-  EXPECT_EQ(plan(g, parked).status, PlanStatus::kSolved);
-  Instance one_aisle;
-  for (int x = 1; x <= 10; ++x) {
-    one_aisle.goals.push_back(at(grid, x, 2));
-    one_aisle.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
-  }
-  EXPECT_EQ(plan(g, one_aisle).status, PlanStatus::kSolved);
+  EXPECT_EQ(plan(g, testutil::parked_in_aisle(grid)).status, PlanStatus::kSolved);
+  EXPECT_EQ(plan(g, testutil::goals_in_one_aisle(grid)).status, PlanStatus::kSolved);
   Ring ring;
-  Instance full;
-  for (std::size_t k = 0; k < ring.cells.size(); ++k) {
-    full.starts.push_back(ring.cells[k]);
-    full.goals.push_back(ring.cells[(k + 3) % ring.cells.size()]);
-  }
-  EXPECT_EQ(plan(ring.graph, full).status, PlanStatus::kSolved);
+  EXPECT_EQ(plan(ring.graph, testutil::ring_shift(ring, 3)).status, PlanStatus::kSolved);
 }
 
 TEST(PlannerTraps, ProvesThatAOneWayRingCannotReorderRobots) {

@@ -62,4 +62,34 @@ inline Instance lane_crossing(const Grid& grid) {
   return inst;
 }
 
+// The full ring: every cell holds a robot whose goal is `shift` cells further on.
+inline Instance ring_shift(const Ring& ring, std::size_t shift) {
+  Instance inst;
+  const std::size_t n = ring.cells.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    inst.starts.push_back(ring.cells[k]);
+    inst.goals.push_back(ring.cells[(k + shift) % n]);
+  }
+  return inst;
+}
+
+// On aisles(): robot 0 starts next to its goal in the middle aisle (row 2), the others have
+// goals beyond it in that one-way aisle and start behind it.
+inline Instance parked_in_aisle(const Grid& grid) {
+  Instance inst;
+  inst.starts = {at(grid, 1, 2), at(grid, 0, 2), at(grid, 0, 3), at(grid, 0, 4)};
+  inst.goals = {at(grid, 2, 2), at(grid, 8, 2), at(grid, 9, 2), at(grid, 4, 2)};
+  return inst;
+}
+
+// On aisles(): ten robots whose goals fill the middle aisle, starting in the outer rows.
+inline Instance goals_in_one_aisle(const Grid& grid) {
+  Instance inst;
+  for (int x = 1; x <= 10; ++x) {
+    inst.goals.push_back(at(grid, x, 2));
+    inst.starts.push_back(at(grid, 11 - x, x % 2 == 0 ? 0 : 4));
+  }
+  return inst;
+}
+
 }  // namespace tracs::testutil
