@@ -54,7 +54,7 @@ class Search {
     return c[i] == goals_[i] || (c[i] == kGone && opt_.variant == Variant::kVanish);
   }
   bool is_goal(const Config& c) const;
-  Node* make_node(Config c, Node* parent);
+  Node* make_node(Config c, std::uint64_t key, Node* parent);  // key: hash_config(c)
   Node* find(const Config& c, std::uint64_t h) const;
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
@@ -112,7 +112,7 @@ bool Search::is_goal(const Config& c) const {
   return !partial || extra >= opt_.extra;
 }
 
-Node* Search::make_node(Config c, Node* parent) {
+Node* Search::make_node(Config c, std::uint64_t key, Node* parent) {
   auto node = std::make_unique<Node>();
   Node& h = *node;
   const std::size_t n = c.size();
@@ -135,7 +135,7 @@ Node* Search::make_node(Config c, Node* parent) {
                    [&](std::int32_t a, std::int32_t b) { return h.priority[a] > h.priority[b]; });
   h.config = std::move(c);
   h.tree.push_back(0);  // the root constraint: none
-  seen_[hash_config(h.config)].push_back(&h);
+  seen_[key].push_back(&h);
   nodes_.push_back(std::move(node));
   ++stats_.nodes;
   return &h;
@@ -187,7 +187,7 @@ LacamResult Search::run() {
                               (away * dist_.table_bytes()) >> 20, away, opt_.max_memory_mb);
     return res;
   }
-  std::vector<Node*> open{make_node(start_, nullptr)};
+  std::vector<Node*> open{make_node(start_, hash_config(start_), nullptr)};
   bool cut_by_steps = false;
   Config next;
   Pins pins;
@@ -227,7 +227,7 @@ LacamResult Search::run() {
       res.stats = stats_;
       return res;
     }
-    open.push_back(make_node(next, &h));
+    open.push_back(make_node(next, key, &h));
   }
   res.status = cut_by_steps ? PlanStatus::kStepLimit : PlanStatus::kNoRoute;
   res.message = cut_by_steps
