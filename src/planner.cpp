@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "tracs/peak_memory.hpp"
 #include "tracs/validator.hpp"
@@ -19,6 +20,12 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+LacamOptions search_options(const PlanOptions& options) {
+  LacamOptions lo = options.lacam;
+  lo.variant = options.variant;
+  return lo;
 }
 
 // Finish steps read off paths: stay, the last arrival on the goal; vanish, the step on it; -1
@@ -47,9 +54,7 @@ std::size_t read_finish(const Instance& inst, Variant variant, const std::vector
 // equally closed space; this search either solves the instance or proves it has no plan.
 bool search_from_start(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                        const Termination& stop, ScheduleResult& out) {
-  LacamOptions lo = options.lacam;
-  lo.variant = options.variant;
-  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, lo, stop);
+  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, search_options(options), stop);
   if (r.status == PlanStatus::kNoRoute) {
     out.status = PlanStatus::kNoRoute;
     out.message = fmt::format("no_route: no plan exists; the configuration search from the start "
@@ -69,9 +74,7 @@ bool search_from_start(const RoutingGraph& graph, const Instance& inst, const Pl
 // are read off the joined paths (stay: the last arrival; vanish: the step on the goal).
 void finish_by_search(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                       const Termination& stop, ScheduleResult& sched, FinishReport& report) {
-  LacamOptions lo = options.lacam;
-  lo.variant = options.variant;
-  report = finish_with_lacam(graph, inst.goals, sched.solution.paths, lo, stop);
+  report = finish_with_lacam(graph, inst.goals, sched.solution.paths, search_options(options), stop);
   if (!report.used) return;
   // A failed search still leaves a longer valid prefix: finish steps from the joined paths.
   const std::size_t left = read_finish(inst, options.variant, sched.solution.paths, sched.finish);
@@ -92,13 +95,19 @@ void finish_by_search(const RoutingGraph& graph, const Instance& inst, const Pla
 // each setting alone ends 16-18 runs solved, the four in this order 24).
 constexpr int kAttemptKinds = 4;
 
-PlanOptions attempt_options(const PlanOptions& base, int k) {
+// The options of attempt k, or nothing when its change is already in `base` (the run would
+// repeat an earlier one exactly).
+std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
   PlanOptions o = base;
   if (k == 1) o.scheduler.lookahead = 4;
   if (k == 2) o.avoid_goals = false;
   if (k == 3) o.scheduler.park_penalty = 8;
+  const bool same = (k == 1 && base.scheduler.lookahead == 4) || (k == 2 && !base.avoid_goals) ||
+                    (k == 3 && base.scheduler.park_penalty == 8);
+  if (same) return std::nullopt;
   return o;
 }
+
 
 ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
@@ -172,14 +181,16 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   ScheduleResult best;
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) break;
-    const PlanOptions a = attempt_options(options, k);
+    const std::optional<PlanOptions> changed = attempt_options(options, k);
+    if (!changed) continue;
+    const PlanOptions& a = *changed;
     if (a.avoid_goals && stay && refined.empty()) refine();
     FinishReport report;
     ScheduleResult sched = schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
     report.attempt = k;
-    res.metrics.attempts = k + 1;
-    const auto done = [&](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
-    if (k == 0 || sched.status == PlanStatus::kSolved || done(sched) < done(best)) {
+    ++res.metrics.attempts;
+    const auto unfinished = [](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
+    if (k == 0 || sched.status == PlanStatus::kSolved || unfinished(sched) < unfinished(best)) {
       best = std::move(sched);
       res.metrics.finisher = report;
     }
