@@ -83,13 +83,15 @@ int run_plan(PlanArgs& args) {
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={}\n",
+      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} parking={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(),
       m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms,
       m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished)
-                      : std::string("unused"));
+                      : std::string("unused"),
+      m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
+                     : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
   meta.map_file = std::filesystem::path(args.map).filename().string();
@@ -169,8 +171,9 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0, 1'000'000'000))
       ->capture_default_str();
   cmd->add_option("--attempts", args->options.attempts,
-                  "stay: scheduler runs (each with one setting changed) before giving up, 1 to 4")
-      ->check(CLI::Range(1, 4))
+                  "stay: attempts before giving up, 1 to 5: scheduler runs (each with one setting "
+                  "changed), then safe parking from the start")
+      ->check(CLI::Range(1, 5))
       ->capture_default_str();
   cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
                   "configurations the search may keep before it gives up")

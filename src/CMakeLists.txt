@@ -25,6 +25,9 @@ add_library(tracs
   map_io.cpp
   path_quality.cpp
   peak_memory.cpp
+  parking_claims.cpp
+  parking_pibt.cpp
+  parking_release.cpp
   pibt.cpp
   plan_metrics.cpp
   planner.cpp

@@ -61,13 +61,24 @@ std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
     // The move p -> u costs 1, more when u is another robot's goal.
     const std::uint32_t w = 1 + (is_goal_[u] && u != goals_[i] ? static_cast<std::uint32_t>(goal_penalty_) : 0);
     for (std::int32_t p : moves_->in(u)) {
-      if (t.settled[p] || t.dist[p] <= d + w) continue;
+      if (t.settled[p] || t.dist[p] <= d + w || walled(p)) continue;
       t.dist[p] = d + w;
       t.heap.push_back((static_cast<std::uint64_t>(d + w) << 32) | static_cast<std::uint32_t>(p));
       std::push_heap(t.heap.begin(), t.heap.end(), greater);
     }
   }
   return t.settled[v] ? t.dist[v] : kUnreachable;
+}
+
+void GoalDistances::reset(std::size_t i) {
+  Table& t = tables_[i];
+  if (t.dist.empty()) return;
+  --started_;
+  t.dist.clear();  // keeps the capacity: a restart reuses it
+  t.queue.clear();
+  t.head = 0;
+  t.heap.clear();
+  t.settled.clear();
 }
 
 std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
@@ -87,7 +98,7 @@ std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
     const std::int32_t u = t.queue[t.head++];
     const std::uint32_t d = t.dist[u] + 1;
     for (std::int32_t p : moves_->in(u)) {
-      if (t.dist[p] != kUnreachable) continue;
+      if (t.dist[p] != kUnreachable || walled(p)) continue;
       t.dist[p] = d;
       t.queue.push_back(p);
     }

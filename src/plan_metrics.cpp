@@ -88,6 +88,15 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                    {"nodes", f.stats.nodes},
                    {"revisits", f.stats.revisits},
                    {"ms", f.ms}};
+  const ParkingReport& p = m.parking;
+  j["parking"] = {{"used", p.used},
+                  {"status", std::string(to_string(p.status))},
+                  {"steps", p.steps},
+                  {"parked", p.parked},
+                  {"at_goal", p.at_goal},
+                  {"group_parks", p.group_parks},
+                  {"release_tests", p.release_tests},
+                  {"ms", p.ms}};
   j["scheduler"] = {{"steps", m.scheduler.steps},
                     {"yields", m.scheduler.yields},
                     {"holds", m.scheduler.holds},
@@ -117,7 +126,10 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
           {"search_seed", o.lacam.seed},
-          {"search_goal_penalty", o.lacam.goal_penalty}};
+          {"search_goal_penalty", o.lacam.goal_penalty},
+          {"parking_stall_steps", o.parking.stall_steps},
+          {"parking_claim_radius", o.parking.claim_radius},
+          {"parking_max_shadow", o.parking.max_shadow}};
 }
 
 }  // namespace tracs

@@ -90,10 +90,12 @@ void finish_by_search(const RoutingGraph& graph, const Instance& inst, const Pla
   if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
 }
 
-// Attempt k > 0 of a stay run re-runs the scheduler with one setting changed: its stuck states
+// Attempts 1-3 of a stay run re-run the scheduler with one setting changed: its stuck states
 // differ, and the search finishes different ones (warehouse-10-20-10-2-1, N=500, random-1..25:
-// each setting alone ends 16-18 runs solved, the four in this order 24).
-constexpr int kAttemptKinds = 4;
+// each setting alone ends 16-18 runs solved, the four in this order 24). Attempt 4 is safe
+// parking from the start, then the search (18 of those 25 alone, random-15 among them).
+constexpr int kAttemptKinds = 5;
+constexpr int kParkingAttempt = 4;
 
 // The options of attempt k, or nothing when its change is already in `base` (the run would
 // repeat an earlier one exactly).
@@ -108,6 +110,29 @@ std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
   return o;
 }
 
+
+// Safe parking from the start; what it leaves unfinished goes to the search.
+ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                               const Termination& stop, ParkingReport& parking, FinishReport& report) {
+  ScheduleResult sched;
+  sched.solution.variant = options.variant;
+  parking = park_with_pibt(graph, inst.starts, inst.goals, options.parking, stop, sched.solution.paths);
+  sched.status = parking.status;
+  if (!parking.used) {
+    sched.finish.assign(inst.size(), -1);
+    sched.message = fmt::format("no_progress: safe parking skipped, its distance tables would pass {} MB",
+                                options.parking.max_memory_mb);
+    return sched;
+  }
+  read_finish(inst, options.variant, sched.solution.paths, sched.finish);
+  if (parking.status == PlanStatus::kSolved) return sched;
+  sched.message = fmt::format("{}: safe parking released {} of {} robots in {} steps", to_string(parking.status),
+                              parking.parked, inst.size(), parking.steps);
+  if (parking.status == PlanStatus::kNoProgress && options.finish_with_search) {
+    finish_by_search(graph, inst, options, stop, sched, report);
+  }
+  return sched;
+}
 
 ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
@@ -184,9 +209,12 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     const std::optional<PlanOptions> changed = attempt_options(options, k);
     if (!changed) continue;
     const PlanOptions& a = *changed;
-    if (a.avoid_goals && stay && refined.empty()) refine();
+    if (a.avoid_goals && stay && refined.empty() && k != kParkingAttempt) refine();
     FinishReport report;
-    ScheduleResult sched = schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
+    ScheduleResult sched =
+        k == kParkingAttempt
+            ? park_and_finish(graph, inst, a, stop, res.metrics.parking, report)
+            : schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
     report.attempt = k;
     ++res.metrics.attempts;
     const auto unfinished = [](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };

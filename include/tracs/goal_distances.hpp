@@ -46,6 +46,11 @@ class GoalDistances {
 
   // Moves from dense cell v to robot i's goal, kUnreachable when there is no way.
   std::uint32_t get(std::size_t i, std::int32_t v);
+  // Cells with (*blocked)[v] != 0 are walls for tables started from now on (nullptr: none);
+  // the mask must outlive this object. Used where parked robots are obstacles for good.
+  void set_blocked(const std::vector<std::uint8_t>* blocked) { blocked_ = blocked; }
+  // Drops robot i's table; the next get(i, .) starts it again (after the mask changed).
+  void reset(std::size_t i);
   // Bytes of one robot's table once started (distances, and the settled flags with a penalty).
   std::size_t table_bytes() const {
     return static_cast<std::size_t>(moves_->size()) * (sizeof(std::uint32_t) + (goal_penalty_ > 0 ? 1 : 0));
@@ -66,7 +71,10 @@ class GoalDistances {
   const MoveTable* moves_;
   std::vector<std::int32_t> goals_;
   int goal_penalty_;
+  bool walled(std::int32_t v) const { return blocked_ != nullptr && (*blocked_)[v] != 0; }
+
   std::vector<std::uint8_t> is_goal_;  // per dense cell
+  const std::vector<std::uint8_t>* blocked_ = nullptr;
   std::vector<Table> tables_;
   std::size_t started_ = 0;
 };

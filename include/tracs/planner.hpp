@@ -17,6 +17,7 @@
 #include "tracs/hybrid_router.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
+#include "tracs/parking_pibt.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/solution.hpp"
 
@@ -53,9 +54,11 @@ struct PlanOptions {
   // over early keeps the scheduler's slow tail out of the plan (warehouse-10-20-10-2-1, N=500,
   // random-1..25: 24 solved either way, median flowtime/LB 2.46 with 256 against 2.85).
   int handover_steps = 256;
-  // stay: when scheduler + search end unsolved, up to this many attempts in all, each with one
-  // scheduler setting changed (planner.cpp, attempt_options); 1: no retry, at most 4.
-  int attempts = 4;
+  // stay: when scheduler + search end unsolved, up to this many attempts in all (planner.cpp,
+  // attempt_options): three more scheduler runs, each with one setting changed, then safe
+  // parking from the start (parking_pibt.hpp) with the search behind it. 1: no retry, at most 5.
+  int attempts = 5;
+  ParkingOptions parking;      // the last attempt's settings
   bool validate = true;      // run the independent validator on the result (not timed)
 };
 
@@ -82,7 +85,8 @@ struct PlanMetrics {
   ScheduleStats scheduler;        // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
   FinishReport finisher;          // the configuration search after the scheduler, if it ran
-  int attempts = 0;               // scheduler runs made (stay retries with other settings)
+  ParkingReport parking;          // safe parking, when the attempts came to it
+  int attempts = 0;               // attempts made (stay retries with other settings)
   bool validated = false;         // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
   // quality covers only the robots measured until then.

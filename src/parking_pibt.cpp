@@ -1,0 +1,182 @@
+// Safe parking (parking_pibt.hpp): PIBT over the robots not yet released, and the run loop.
+#include "tracs/parking_pibt.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+#include "parking_state.hpp"
+
+namespace tracs::parking {
+
+// Robot i's cost of standing on u next: its distance to its goal around the walls, kClosed for a
+// dead end it may not enter now or a cell another robot has reserved, kUnreachable for walls.
+std::uint32_t SafeParking::cost(std::size_t i, std::int32_t u) {
+  if (blocked_[u]) return kUnreachable;
+  if (table_ver_[i] < 0 || version_ - table_ver_[i] >= opt_.refresh_parks) {
+    dist_.reset(i);
+    table_ver_[i] = version_;
+  }
+  if (!bwd_[u]) {  // a dead end: only with a fresh table (older ones may lead through walls)
+    if (table_ver_[i] != version_) {
+      dist_.reset(i);
+      table_ver_[i] = version_;
+    }
+    const bool inside = !bwd_[pos_[i]];
+    if (!inside && (pocket_load_[pocket_[u]] > 0 || !statically_releasable(i))) return kClosed;
+  }
+  const std::int32_t owner = claim_owner_[u];
+  if (owner >= 0 && owner != static_cast<std::int32_t>(i) && claim_owner_[pos_[i]] != owner) return kClosed;
+  return dist_.get(i, u);
+}
+
+// PIBT for robot i (pibt.cpp has the plain version): the free next cell closest to its goal,
+// pushing its occupant on; a robot turned away by kClosed ranks waiting last.
+bool SafeParking::push(std::int32_t i) {
+  const std::int32_t v = pos_[i];
+  const auto claim_cell = [&](std::int32_t u) {
+    next_[i] = u;
+    occ_next_[u] = i;
+    if (u != v && bwd_[v] && !bwd_[u]) ++pocket_load_[pocket_[u]];  // entering a dead end
+  };
+  if (v == goal_[i] && occ_next_[v] < 0) {
+    claim_cell(v);
+    return true;
+  }
+  std::array<std::int32_t, 5> cand{};
+  std::array<std::uint32_t, 5> d{};
+  std::size_t k = 0;
+  for (std::int32_t u : moves_->out(v)) cand[k++] = u;
+  cand[k++] = v;
+  bool closed = false;
+  for (std::size_t c = 0; c < k; ++c) {
+    d[c] = cost(static_cast<std::size_t>(i), cand[c]);
+    if (d[c] == kClosed) {
+      d[c] = kUnreachable;
+      closed = true;
+    }
+  }
+  if (closed) d[k - 1] = kClosed;  // waiting at the door would block the way in
+  std::array<std::size_t, 5> idx{0, 1, 2, 3, 4};
+  const auto before = [&](std::size_t a, std::size_t b) {
+    if (d[a] != d[b]) return d[a] < d[b];
+    const bool oa = occ_[cand[a]] >= 0, ob = occ_[cand[b]] >= 0;
+    if (oa != ob) return ob;
+    return tie_[cand[a]] < tie_[cand[b]];
+  };
+  for (std::size_t c = 1; c < k; ++c) {  // insertion sort (see pibt.cpp)
+    for (std::size_t e = c; e > 0 && before(idx[e], idx[e - 1]); --e) std::swap(idx[e], idx[e - 1]);
+  }
+  for (std::size_t c = 0; c < k; ++c) {
+    const std::int32_t u = cand[idx[c]];
+    if (u != v && d[idx[c]] >= kClosed) continue;
+    if (occ_next_[u] >= 0) continue;
+    const std::int32_t j = occ_[u];
+    if (j >= 0 && next_[j] == v) continue;  // would swap with j
+    claim_cell(u);
+    if (j < 0 || u == v) return true;
+    if (next_[j] == -1 && !push(j)) continue;  // j could not make way: try the next cell
+    return true;
+  }
+  next_[i] = v;
+  occ_next_[v] = i;
+  return false;
+}
+
+void SafeParking::step(std::int64_t t) {
+  std::fill(robot_at_.begin(), robot_at_.end(), -1);
+  for (std::size_t i = 0; i < goal_.size(); ++i) {
+    if (!parked_[i]) robot_at_[pos_[i]] = static_cast<std::int32_t>(i);
+  }
+  count_pocket_loads();
+  release_phase(t);
+  update_claims(t);
+  order_.clear();
+  for (std::size_t i = 0; i < goal_.size(); ++i) {
+    if (parked_[i]) continue;
+    order_.push_back(static_cast<std::int32_t>(i));
+    occ_[pos_[i]] = static_cast<std::int32_t>(i);
+    next_[i] = -1;
+    // Priority grows while a robot is away from its goal (PIBT).
+    priority_[i] = pos_[i] != goal_[i] ? priority_[i] + 1 : priority_[i] - std::floor(priority_[i]);
+  }
+  std::stable_sort(order_.begin(), order_.end(), [&](std::int32_t a, std::int32_t b) { return priority_[a] > priority_[b]; });
+  for (std::int32_t i : order_) {
+    if (next_[i] == -1) push(i);
+  }
+  for (std::int32_t i : order_) occ_[pos_[i]] = -1;
+  for (std::int32_t i : order_) {
+    occ_next_[next_[i]] = -1;
+    pos_[i] = next_[i];
+  }
+}
+
+bool SafeParking::all_at_goal() const {
+  for (std::size_t i = 0; i < goal_.size(); ++i) {
+    if (pos_[i] != goal_[i]) return false;
+  }
+  return true;
+}
+
+void SafeParking::report(ParkingReport& rep) const {
+  rep.parked = parked_count_;
+  rep.at_goal = 0;
+  for (std::size_t i = 0; i < goal_.size(); ++i) rep.at_goal += pos_[i] == goal_[i];
+  rep.released = parked_;
+  rep.group_parks = group_parks_;
+  rep.release_tests = release_tests_;
+}
+
+}  // namespace tracs::parking
+
+namespace tracs {
+
+ParkingReport park_with_pibt(const RoutingGraph& graph, const std::vector<Cell>& starts,
+                             const std::vector<Cell>& goals, const ParkingOptions& options,
+                             const Termination& stop, std::vector<std::vector<Cell>>& paths) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ParkingReport rep;
+  const MoveTable moves(graph);
+  const std::size_t n = goals.size();
+  paths.assign(n, {});
+  const double table_mb = static_cast<double>(n) * static_cast<double>(moves.size()) * 4.0 / (1024.0 * 1024.0);
+  if (table_mb > static_cast<double>(options.max_memory_mb)) {
+    rep.status = PlanStatus::kNoProgress;
+    return rep;
+  }
+  rep.used = true;
+  std::vector<std::int32_t> s(n), g(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s[i] = moves.id(starts[i]);
+    g[i] = moves.id(goals[i]);
+  }
+  parking::SafeParking run(moves, std::move(s), std::move(g), options);
+  for (std::size_t i = 0; i < n; ++i) paths[i].push_back(starts[i]);
+  // Bounded: every stall_steps steps at least one more robot is released, at most n times.
+  std::int64_t t = 0, last_release = 0;
+  std::size_t released = 0;
+  while (!run.all_at_goal()) {
+    if (const auto why = stop.check(t)) {  // as the scheduler: before making step t -> t + 1
+      rep.status = *why;
+      break;
+    }
+    if (t - last_release > options.stall_steps) {
+      rep.status = PlanStatus::kNoProgress;
+      break;
+    }
+    run.step(t);
+    ++t;
+    if (run.parked() != released) {
+      released = run.parked();
+      last_release = t;
+    }
+    for (std::size_t i = 0; i < n; ++i) paths[i].push_back(moves.cell(run.positions()[i]));
+  }
+  run.report(rep);
+  rep.steps = t;
+  rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace tracs
