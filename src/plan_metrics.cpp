@@ -90,6 +90,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                    {"ms", f.ms}};
   const ParkingReport& p = m.parking;
   j["parking"] = {{"used", p.used},
+                  {"tries", p.tries},
                   {"status", std::string(to_string(p.status))},
                   {"steps", p.steps},
                   {"parked", p.parked},
@@ -129,7 +130,8 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},
           {"parking_claim_radius", o.parking.claim_radius},
-          {"parking_max_shadow", o.parking.max_shadow}};
+          {"parking_max_shadow", o.parking.max_shadow},
+          {"parking_tries", o.parking_tries}};
 }
 
 }  // namespace tracs

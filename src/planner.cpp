@@ -111,17 +111,18 @@ std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
 }
 
 
-// Safe parking from the start; what it leaves unfinished goes to the search.
-ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                               const Termination& stop, ParkingReport& parking, FinishReport& report) {
+// One run of safe parking from the start; what it leaves unfinished goes to the search.
+ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                         const ParkingOptions& po, const Termination& stop, ParkingReport& parking,
+                         FinishReport& report) {
   ScheduleResult sched;
   sched.solution.variant = options.variant;
-  parking = park_with_pibt(graph, inst.starts, inst.goals, options.parking, stop, sched.solution.paths);
+  parking = park_with_pibt(graph, inst.starts, inst.goals, po, stop, sched.solution.paths);
   sched.status = parking.status;
   if (!parking.used) {
     sched.finish.assign(inst.size(), -1);
     sched.message = fmt::format("no_progress: safe parking skipped, its distance tables would pass {} MB",
-                                options.parking.max_memory_mb);
+                                po.max_memory_mb);
     return sched;
   }
   read_finish(inst, options.variant, sched.solution.paths, sched.finish);
@@ -132,6 +133,33 @@ ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, 
     finish_by_search(graph, inst, options, stop, sched, report);
   }
   return sched;
+}
+
+// Up to options.parking_tries runs with seeds seed, seed + 1, ...: the few robots one run
+// leaves depend on PIBT's tie-breaks, and another run often leaves a set the search finishes
+// (81x125 preset, N=600, seed 3: five of eight seeds solved).
+ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                               const Termination& stop, ParkingReport& parking, FinishReport& report) {
+  ScheduleResult best;
+  const auto unfinished = [](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
+  const int tries = std::max(1, options.parking_tries);
+  for (int k = 0; k < tries; ++k) {
+    if (k > 0 && stop.time_up()) break;
+    ParkingOptions po = options.parking;
+    po.seed += static_cast<std::uint64_t>(k);
+    ParkingReport pr;
+    FinishReport fr;
+    ScheduleResult sched = park_once(graph, inst, options, po, stop, pr, fr);
+    pr.tries = k + 1;
+    if (k == 0 || sched.status == PlanStatus::kSolved || unfinished(sched) < unfinished(best)) {
+      best = std::move(sched);
+      parking = pr;
+      report = fr;
+    }
+    parking.tries = k + 1;
+    if (best.status != PlanStatus::kNoProgress || !pr.used) break;  // solved, a limit, or skipped
+  }
+  return best;
 }
 
 ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& inst,

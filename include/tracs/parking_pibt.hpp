@@ -41,6 +41,7 @@ struct ParkingOptions {
 
 struct ParkingReport {
   bool used = false;                        // it ran (false: skipped for memory, or never asked)
+  int tries = 0;                            // runs the planner made (this report: its best)
   PlanStatus status = PlanStatus::kSolved;  // solved: every robot on its goal
   std::int64_t steps = 0;                   // steps of the prefix it made
   std::size_t parked = 0;                   // robots released (parked for good) at the end

@@ -58,7 +58,8 @@ struct PlanOptions {
   // attempt_options): three more scheduler runs, each with one setting changed, then safe
   // parking from the start (parking_pibt.hpp) with the search behind it. 1: no retry, at most 5.
   int attempts = 5;
-  ParkingOptions parking;      // the last attempt's settings
+  ParkingOptions parking;      // the last attempt's settings ...
+  int parking_tries = 6;       // ... and its runs, seeds parking.seed, +1, ... until one solves
   bool validate = true;      // run the independent validator on the result (not timed)
 };
 
