@@ -111,6 +111,8 @@ std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
 }
 
 
+std::ptrdiff_t count_unfinished(const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); }
+
 // One run of safe parking from the start; what it leaves unfinished goes to the search.
 ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                          const ParkingOptions& po, const Termination& stop, ParkingReport& parking,
@@ -141,7 +143,6 @@ ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const 
 ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                                const Termination& stop, ParkingReport& parking, FinishReport& report) {
   ScheduleResult best;
-  const auto unfinished = [](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
   const int tries = std::max(1, options.parking_tries);
   for (int k = 0; k < tries; ++k) {
     if (k > 0 && stop.time_up()) break;
@@ -150,8 +151,7 @@ ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, 
     ParkingReport pr;
     FinishReport fr;
     ScheduleResult sched = park_once(graph, inst, options, po, stop, pr, fr);
-    pr.tries = k + 1;
-    if (k == 0 || sched.status == PlanStatus::kSolved || unfinished(sched) < unfinished(best)) {
+    if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
       best = std::move(sched);
       parking = pr;
       report = fr;
@@ -245,8 +245,7 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
             : schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
     report.attempt = k;
     ++res.metrics.attempts;
-    const auto unfinished = [](const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); };
-    if (k == 0 || sched.status == PlanStatus::kSolved || unfinished(sched) < unfinished(best)) {
+    if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
       best = std::move(sched);
       res.metrics.finisher = report;
     }
