@@ -1,6 +1,6 @@
 // The CI-sized stress run (issue 6): random warehouses x fleets x parameters through plan +
 // the independent validator in forked children. No invalid plan, no crash, no hang; unsolved
-// runs are allowed but counted. 200 runs in the release builds (about 15 s: an unsolved stay
+// runs are allowed but counted. 200 runs in the release builds (about 31 s: an unsolved stay
 // run ends only after the search and its retries), 40 under the sanitizers;
 // TRACS_STRESS_COUNT overrides.
 #include <gtest/gtest.h>
