@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "parking_state.hpp"
+#include "pibt_rank.hpp"
 
 namespace tracs::parking {
 
@@ -14,15 +15,14 @@ namespace tracs::parking {
 // dead end it may not enter now or a cell another robot has reserved, kUnreachable for walls.
 std::uint32_t SafeParking::cost(std::size_t i, std::int32_t u) {
   if (blocked_[u]) return kUnreachable;
-  if (table_ver_[i] < 0 || version_ - table_ver_[i] >= opt_.refresh_parks) {
+  const auto refresh = [&](std::int64_t max_age) {
+    if (table_ver_[i] >= 0 && version_ - table_ver_[i] < max_age) return;
     dist_.reset(i);
     table_ver_[i] = version_;
-  }
+  };
+  refresh(opt_.refresh_parks);
   if (!bwd_[u]) {  // a dead end: only with a fresh table (older ones may lead through walls)
-    if (table_ver_[i] != version_) {
-      dist_.reset(i);
-      table_ver_[i] = version_;
-    }
+    refresh(1);
     const bool inside = !bwd_[pos_[i]];
     if (!inside && (pocket_load_[pocket_[u]] > 0 || !statically_releasable(i))) return kClosed;
   }
@@ -44,33 +44,22 @@ bool SafeParking::push(std::int32_t i) {
     claim_cell(v);
     return true;
   }
-  std::array<std::int32_t, 5> cand{};
-  std::array<std::uint32_t, 5> d{};
-  std::size_t k = 0;
-  for (std::int32_t u : moves_->out(v)) cand[k++] = u;
-  cand[k++] = v;
+  Candidates cand;
+  for (std::int32_t u : moves_->out(v)) cand.cell[cand.count++] = u;
+  cand.cell[cand.count++] = v;
   bool closed = false;
-  for (std::size_t c = 0; c < k; ++c) {
-    d[c] = cost(static_cast<std::size_t>(i), cand[c]);
-    if (d[c] == kClosed) {
-      d[c] = kUnreachable;
+  for (std::size_t c = 0; c < cand.count; ++c) {
+    cand.cost[c] = cost(static_cast<std::size_t>(i), cand.cell[c]);
+    if (cand.cost[c] == kClosed) {
+      cand.cost[c] = kUnreachable;
       closed = true;
     }
   }
-  if (closed) d[k - 1] = kClosed;  // waiting at the door would block the way in
-  std::array<std::size_t, 5> idx{0, 1, 2, 3, 4};
-  const auto before = [&](std::size_t a, std::size_t b) {
-    if (d[a] != d[b]) return d[a] < d[b];
-    const bool oa = occ_[cand[a]] >= 0, ob = occ_[cand[b]] >= 0;
-    if (oa != ob) return ob;
-    return tie_[cand[a]] < tie_[cand[b]];
-  };
-  for (std::size_t c = 1; c < k; ++c) {  // insertion sort (see pibt.cpp)
-    for (std::size_t e = c; e > 0 && before(idx[e], idx[e - 1]); --e) std::swap(idx[e], idx[e - 1]);
-  }
-  for (std::size_t c = 0; c < k; ++c) {
-    const std::int32_t u = cand[idx[c]];
-    if (u != v && d[idx[c]] >= kClosed) continue;
+  if (closed) cand.cost[cand.count - 1] = kClosed;  // waiting at the door would block the way in
+  const std::array<std::size_t, 5> idx = rank_candidates(cand, occ_, tie_);
+  for (std::size_t c = 0; c < cand.count; ++c) {
+    const std::int32_t u = cand.cell[idx[c]];
+    if (u != v && cand.cost[idx[c]] >= kClosed) continue;
     if (occ_next_[u] >= 0) continue;
     const std::int32_t j = occ_[u];
     if (j >= 0 && next_[j] == v) continue;  // would swap with j

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "pibt_rank.hpp"
+
 namespace tracs {
 namespace {
 constexpr std::uint32_t kDemanded = GoalDistances::kUnreachable - 1;
@@ -98,34 +100,20 @@ bool Pibt::push(std::int32_t i) {
     touched_.push_back(v);
     return true;
   }
-  std::array<std::int32_t, 5> cand{};
-  std::size_t k = 0;
-  for (std::int32_t u : moves_->out(v)) cand[k++] = u;
-  cand[k++] = v;
-  // Closest to the goal first; among equals, a cell nobody stands on, then a fixed random order.
-  std::array<std::uint32_t, 5> d{};
-  for (std::size_t c = 0; c < k; ++c) {
-    d[c] = dist_->get(static_cast<std::size_t>(i), cand[c]);
+  Candidates cand;
+  for (std::int32_t u : moves_->out(v)) cand.cell[cand.count++] = u;
+  cand.cell[cand.count++] = v;
+  for (std::size_t c = 0; c < cand.count; ++c) {
+    cand.cost[c] = dist_->get(static_cast<std::size_t>(i), cand.cell[c]);
     // Onto a goal someone still has to pass: only when pushed (after staying, in the order) -
     // unless that someone is behind us, when waiting would only block it.
-    if (cand[c] == goals_[i] && cand[c] != v && demand_[cand[c]] == stamp_ && demand_[v] != stamp_) {
-      d[c] = kDemanded;
-    }
+    const std::int32_t u = cand.cell[c];
+    if (u == goals_[i] && u != v && demand_[u] == stamp_ && demand_[v] != stamp_) cand.cost[c] = kDemanded;
   }
-  std::array<std::size_t, 5> idx{0, 1, 2, 3, 4};
-  const auto before = [&](std::size_t a, std::size_t b) {
-    if (d[a] != d[b]) return d[a] < d[b];
-    const bool oa = occ_now_[cand[a]] >= 0, ob = occ_now_[cand[b]] >= 0;
-    if (oa != ob) return ob;
-    return tie_[cand[a]] < tie_[cand[b]];
-  };
-  // Insertion sort of at most five (std::sort here trips GCC 12's -Warray-bounds under ASan).
-  for (std::size_t c = 1; c < k; ++c) {
-    for (std::size_t e = c; e > 0 && before(idx[e], idx[e - 1]); --e) std::swap(idx[e], idx[e - 1]);
-  }
-  for (std::size_t c = 0; c < k; ++c) {
-    const std::int32_t u = cand[idx[c]];
-    if (d[idx[c]] == GoalDistances::kUnreachable) continue;
+  const std::array<std::size_t, 5> idx = rank_candidates(cand, occ_now_, tie_);
+  for (std::size_t c = 0; c < cand.count; ++c) {
+    const std::int32_t u = cand.cell[idx[c]];
+    if (cand.cost[idx[c]] == GoalDistances::kUnreachable) continue;
     if (occ_next_[u] >= 0) continue;
     const std::int32_t j = occ_now_[u];
     if (j >= 0 && next_[j] == v) continue;  // would swap with j
