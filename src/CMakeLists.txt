@@ -28,6 +28,7 @@ add_library(tracs
   parking_claims.cpp
   parking_pibt.cpp
   parking_release.cpp
+  parking_stall.cpp
   pibt.cpp
   plan_metrics.cpp
   planner.cpp

@@ -97,6 +97,7 @@ void SafeParking::step(std::int64_t t) {
   for (std::int32_t i : order_) occ_[pos_[i]] = -1;
   for (std::int32_t i : order_) {
     occ_next_[next_[i]] = -1;
+    if (pos_[i] != next_[i]) moved_at_[i] = t + 1;
     pos_[i] = next_[i];
   }
 }
@@ -163,6 +164,7 @@ ParkingReport park_with_pibt(const RoutingGraph& graph, const std::vector<Cell>&
     for (std::size_t i = 0; i < n; ++i) paths[i].push_back(moves.cell(run.positions()[i]));
   }
   run.report(rep);
+  if (rep.status != PlanStatus::kSolved) rep.stall = run.describe_stall(graph.grid(), t);
   rep.steps = t;
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return rep;

@@ -39,6 +39,7 @@ SafeParking::SafeParking(const MoveTable& moves, std::vector<std::int32_t> start
   occ_.assign(cells, -1);
   occ_next_.assign(cells, -1);
   next_.assign(n, -1);
+  moved_at_.assign(n, 0);
   stamp_of_.assign(cells, 0);
   Rng rng(options.seed);
   tie_.resize(cells);
@@ -87,14 +88,17 @@ bool SafeParking::path_exists(std::int32_t from, std::int32_t to) {
 }
 
 // With robot i's goal walled, is every other unreleased goal still reached from ref_?
-bool SafeParking::goals_stay_reachable(std::size_t i) {
+bool SafeParking::goals_stay_reachable(std::size_t i) { return goal_cut_off_by(i) < 0; }
+
+// The first unreleased goal that robot i's parked goal would cut off from ref_, -1 if none.
+std::int32_t SafeParking::goal_cut_off_by(std::size_t i) {
   blocked_[goal_[i]] = 1;
   reach(trial_fwd_, true);
   blocked_[goal_[i]] = 0;
   for (std::size_t j = 0; j < goal_.size(); ++j) {
-    if (j != i && !parked_[j] && !trial_fwd_[goal_[j]]) return false;
+    if (j != i && !parked_[j] && !trial_fwd_[goal_[j]]) return static_cast<std::int32_t>(j);
   }
-  return true;
+  return -1;
 }
 
 bool SafeParking::statically_releasable(std::size_t i) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tracs/goal_distances.hpp"
@@ -31,11 +32,14 @@ class SafeParking {
   std::size_t parked() const { return parked_count_; }
   bool all_at_goal() const;
   void report(ParkingReport& rep) const;
+  // Why nobody was released lately (parking_stall.cpp): the robots left, as a message.
+  std::string describe_stall(const Grid& grid, std::int64_t t);
 
  private:
   // parking_release.cpp
   void reach(Mask& mark, bool forward);
   bool path_exists(std::int32_t from, std::int32_t to);
+  std::int32_t goal_cut_off_by(std::size_t i);
   bool goals_stay_reachable(std::size_t i);
   bool statically_releasable(std::size_t i);
   bool try_release(std::size_t i);
@@ -81,6 +85,7 @@ class SafeParking {
   // PIBT
   std::vector<float> priority_;
   std::vector<std::int32_t> occ_, occ_next_, next_, order_;
+  std::vector<std::int64_t> moved_at_;  // per robot: the last step it moved in
   std::vector<double> tie_;
 
   // scratch

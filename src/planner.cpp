@@ -129,8 +129,8 @@ ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const 
   }
   read_finish(inst, options.variant, sched.solution.paths, sched.finish);
   if (parking.status == PlanStatus::kSolved) return sched;
-  sched.message = fmt::format("{}: safe parking released {} of {} robots in {} steps", to_string(parking.status),
-                              parking.parked, inst.size(), parking.steps);
+  sched.message = fmt::format("{}: safe parking released {} of {} robots in {} steps ({})", to_string(parking.status),
+                              parking.parked, inst.size(), parking.steps, parking.stall);
   if (parking.status == PlanStatus::kNoProgress && options.finish_with_search) {
     finish_by_search(graph, inst, options, stop, sched, report);
   }

@@ -110,6 +110,12 @@ TEST(SafeParking, StallsAsNoProgressWhenTheOrderCannotBeReached) {
   const Parked res = park(ring.graph, inst, o);
   EXPECT_EQ(res.report.status, PlanStatus::kNoProgress);
   EXPECT_LE(res.report.steps, 4 * (o.stall_steps + 1));  // at most n + 1 stalls
+  // The report names who is left and what holds them: robot 2 on its goal (4,1) would cut
+  // the ring, and robot 0's goal with it.
+  EXPECT_NE(res.report.stall.find("of the 3 left, 2 stand on their goals"), std::string::npos) << res.report.stall;
+  EXPECT_NE(res.report.stall.find("robot 2 on its goal (4,1) would cut off robot 0's goal (1,0)"), std::string::npos)
+      << res.report.stall;
+  EXPECT_NE(res.report.stall.find("not moved since step"), std::string::npos) << res.report.stall;
 }
 
 TEST(SafeParking, LimitsGiveTheirStatusAndAValidPrefix) {

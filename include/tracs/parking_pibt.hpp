@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tracs/plan_status.hpp"
@@ -48,6 +49,9 @@ struct ParkingReport {
   std::size_t at_goal = 0;                  // robots on their goals at the end
   std::size_t group_parks = 0;              // releases that took shut-in robots along
   std::size_t release_tests = 0;
+  // Unsolved: the robots left and what holds the ones that waited longest ("of the 112 left,
+  // ...; robot 208 on its goal (129,13) would cut off robot 21's goal (117,13), ...").
+  std::string stall;
   double ms = 0;
   std::vector<std::uint8_t> released;  // per robot: parked for good (its cell a wall)
 };
