@@ -6,6 +6,7 @@
 #include <chrono>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "scheduler_test_util.hpp"
 #include "trap_maps.hpp"
@@ -80,6 +81,54 @@ TEST(SafeParking, RobotsStandingOnTheirGoalsInOneAisleAreReleasedTogether) {
   for (std::size_t i = 1; i < inst.size(); ++i) {
     for (Cell c : res.plan.paths[i]) EXPECT_EQ(c, inst.goals[i]) << "robot " << i << " moved";
   }
+}
+
+// Robot 0 drives from (0,3) to its goal (4,2) in the one-way row 2; robots 1-3 follow it in
+// from row 4 on their way to goals further east in that row. Walled at (4,2), robot 0 would
+// shut in (1..3,2), the cells its followers drive through.
+Instance followed_into_the_shadow(const Grid& grid) {
+  Instance inst;
+  inst.starts = {at(grid, 0, 3), at(grid, 1, 4), at(grid, 2, 4), at(grid, 3, 4)};
+  inst.goals = {at(grid, 4, 2), at(grid, 7, 2), at(grid, 8, 2), at(grid, 9, 2)};
+  return inst;
+}
+
+// The first step robot i stands on its goal, and whether it leaves it again afterwards.
+std::pair<std::size_t, bool> arrival(const Parked& res, const Instance& inst, std::size_t i) {
+  const auto& p = res.plan.paths[i];
+  std::size_t first = 0;
+  while (first < p.size() && p[first] != inst.goals[i]) ++first;
+  bool left = false;
+  for (std::size_t t = first; t < p.size(); ++t) left = left || p[t] != inst.goals[i];
+  return {first, left};
+}
+
+TEST(SafeParking, ReservationKeepsFollowersOutOfTheShadowSoTheRobotParksAtOnce) {
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  const Instance inst = followed_into_the_shadow(grid);
+  // With the reservation (default): the followers are turned away at (0,2) and go round by
+  // row 0; robot 0 parks on its first arrival.
+  const Parked reserved = park(g, inst);
+  ASSERT_EQ(reserved.report.status, PlanStatus::kSolved);
+  const auto [first, left] = arrival(reserved, inst, 0);
+  EXPECT_EQ(first, 5u);
+  EXPECT_FALSE(left) << "robot 0 was pushed off its goal";
+  for (std::size_t i = 1; i < inst.size(); ++i) {
+    for (int x = 1; x <= 3; ++x) {
+      for (Cell c : reserved.plan.paths[i]) EXPECT_NE(c, at(grid, x, 2)) << "robot " << i << " entered the shadow";
+    }
+  }
+  // Without reservations the followers come in behind it, and it must drive on and come back.
+  ParkingOptions none;
+  none.max_shadow = 0;
+  const Parked open = park(g, inst, none);
+  ASSERT_EQ(open.report.status, PlanStatus::kSolved);
+  EXPECT_TRUE(arrival(open, inst, 0).second) << "robot 0 stayed on its goal with followers behind it";
+  const auto& p0 = open.plan.paths[0];
+  std::size_t home = p0.size() - 1;  // from this step on robot 0 stays on its goal
+  while (home > 0 && p0[home - 1] == inst.goals[0]) --home;
+  EXPECT_GT(home, 5u + 10u) << "a loop back takes more than ten steps";
 }
 
 TEST(SafeParking, FillsAnAisleFromTheFarEnd) {
