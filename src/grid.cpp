@@ -1,5 +1,7 @@
 #include "tracs/grid.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -36,6 +38,11 @@ std::uint8_t Grid::move_between(Cell a, Cell b) const {
   if (pa.x == pb.x && pb.y == pa.y + 1) return kSouth;
   if (pa.x == pb.x && pb.y == pa.y - 1) return kNorth;
   return 0;
+}
+
+std::string cell_text(const Grid& grid, Cell c) {
+  const Point p = grid.point(c);
+  return fmt::format("({},{})", p.x, p.y);
 }
 
 }  // namespace tracs

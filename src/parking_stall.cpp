@@ -13,9 +13,13 @@ constexpr std::size_t kNamed = 4;  // robots named in the message; the rest are 
 }  // namespace
 
 std::string SafeParking::describe_stall(const Grid& grid, std::int64_t t) {
-  const auto at = [&](std::int32_t v) {
-    const Point p = grid.point(moves_->cell(v));
-    return fmt::format("({},{})", p.x, p.y);
+  const auto at = [&](std::int32_t v) { return cell_text(grid, moves_->cell(v)); };
+  // The first unreleased robot standing in robot i's shadow, -1 if none.
+  const auto shut_in_by = [&](std::size_t i) {
+    for (std::int32_t v : shadow_of(i)) {
+      if (robot_at_[v] >= 0) return robot_at_[v];
+    }
+    return std::int32_t{-1};
   };
   std::vector<std::size_t> left;
   std::size_t on_goal = 0, releasable = 0;
@@ -36,15 +40,10 @@ std::string SafeParking::describe_stall(const Grid& grid, std::int64_t t) {
     s += fmt::format("; robot {} ", i);
     if (pos_[i] == goal_[i]) {
       s += fmt::format("on its goal {}", at(goal_[i]));
-      const std::int32_t j = goal_cut_off_by(i);
-      std::int32_t shut = -1;
-      if (j < 0) {
-        for (std::int32_t v : shadow_of(i)) shut = shut >= 0 ? shut : robot_at_[v];
-      }
-      if (j >= 0) {
+      if (const std::int32_t j = goal_cut_off_by(i); j >= 0) {
         s += fmt::format(" would cut off robot {}'s goal {}", j, at(goal_[static_cast<std::size_t>(j)]));
-      } else if (shut >= 0) {
-        s += fmt::format(" would shut in robot {} at {}", shut, at(pos_[static_cast<std::size_t>(shut)]));
+      } else if (const std::int32_t k = shut_in_by(i); k >= 0) {
+        s += fmt::format(" would shut in robot {} at {}", k, at(pos_[static_cast<std::size_t>(k)]));
       }
     } else {
       const std::uint32_t d = dist_.get(i, pos_[i]);

@@ -40,10 +40,7 @@ std::string describe_unfinished(const State& s, int limit) {
   int listed = 0;
   int total = 0;
   const Grid& g = s.grid;
-  auto at = [&g](Cell c) {
-    const Point p = g.point(c);
-    return fmt::format("({},{})", p.x, p.y);
-  };
+  auto at = [&g](Cell c) { return cell_text(g, c); };
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const Robot& r = s.robots[i];
     if (r.phase != Phase::kMoving) continue;

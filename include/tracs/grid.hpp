@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace tracs {
@@ -60,5 +61,8 @@ class Grid {
   std::size_t free_count_ = 0;
   std::vector<std::uint8_t> free_;
 };
+
+// "(x,y)" of a cell, as failure messages name cells.
+std::string cell_text(const Grid& grid, Cell c);
 
 }  // namespace tracs
