@@ -46,6 +46,27 @@ bool SafeParking::wants_claim(std::size_t i) {
   return std::binary_search(w.begin(), w.end(), best) && !std::binary_search(w.begin(), w.end(), v);
 }
 
+// A reservation is worth holding only if it can end in a release: with goal i walled, and with
+// the robots already standing on their goals inside the shadow walled too (they would park with
+// it), every other unreleased goal must stay reachable. Otherwise the reservation keeps out the
+// very robots that must park first, and is taken again each time it expires (warehouse-10-20
+// N=1000: a row shut for 1,700+ steps).
+bool SafeParking::claim_can_release(std::size_t i, const std::vector<std::int32_t>& w) {
+  walled_.assign(1, goal_[i]);
+  for (std::int32_t v : w) {
+    const std::int32_t j = robot_at_[v];
+    if (j >= 0 && pos_[j] == goal_[j]) walled_.push_back(v);
+  }
+  for (std::int32_t v : walled_) blocked_[v] = 1;
+  reach(trial_fwd_, true);
+  for (std::int32_t v : walled_) blocked_[v] = 0;
+  for (std::size_t j = 0; j < goal_.size(); ++j) {
+    if (parked_[j] || j == i || trial_fwd_[goal_[j]]) continue;
+    if (std::find(walled_.begin(), walled_.end(), goal_[j]) == walled_.end()) return false;
+  }
+  return true;
+}
+
 void SafeParking::unclaim(std::size_t i) {
   for (std::int32_t v : shadow_[i]) {
     if (claim_owner_[v] == static_cast<std::int32_t>(i)) claim_owner_[v] = -1;
@@ -54,7 +75,8 @@ void SafeParking::unclaim(std::size_t i) {
 }
 
 // A reservation ends when its robot parks, after 8 x claim_radius steps, or when a release
-// elsewhere made its robot unreleasable; a robot reserves only a shadow nobody else holds.
+// elsewhere made its robot unreleasable; a robot reserves only a shadow nobody else holds and
+// only when the reservation can end in its release.
 void SafeParking::update_claims(std::int64_t t) {
   const std::int64_t expiry = 8LL * opt_.claim_radius;
   for (std::size_t i = 0; i < goal_.size(); ++i) {
@@ -68,6 +90,7 @@ void SafeParking::update_claims(std::int64_t t) {
     const auto& w = shadow_of(i);
     if (w.empty() || w.size() > opt_.max_shadow) continue;
     if (std::any_of(w.begin(), w.end(), [&](std::int32_t v) { return claim_owner_[v] >= 0; })) continue;
+    if (!claim_can_release(i, w)) continue;
     for (std::int32_t v : w) claim_owner_[v] = static_cast<std::int32_t>(i);
     claimed_[i] = 1;
     claim_step_[i] = t;

@@ -50,6 +50,7 @@ class SafeParking {
   // parking_claims.cpp
   const std::vector<std::int32_t>& shadow_of(std::size_t i);
   bool wants_claim(std::size_t i);
+  bool claim_can_release(std::size_t i, const std::vector<std::int32_t>& w);
   void unclaim(std::size_t i);
   void update_claims(std::int64_t t);
   // parking_pibt.cpp
@@ -89,7 +90,7 @@ class SafeParking {
   std::vector<double> tie_;
 
   // scratch
-  std::vector<std::int32_t> queue_;
+  std::vector<std::int32_t> queue_, walled_;
   std::vector<std::uint32_t> stamp_of_;
   std::uint32_t stamp_ = 0;
 

@@ -130,7 +130,9 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},
           {"parking_claim_radius", o.parking.claim_radius},
-          {"parking_max_shadow", o.parking.max_shadow},
+          {"parking_max_shadow", o.parking.max_shadow == ParkingOptions::kAnyShadow
+                                     ? nlohmann::json(nullptr)
+                                     : nlohmann::json(o.parking.max_shadow)},
           {"parking_tries", o.parking_tries}};
 }
 

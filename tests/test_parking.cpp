@@ -131,6 +131,22 @@ TEST(SafeParking, ReservationKeepsFollowersOutOfTheShadowSoTheRobotParksAtOnce) 
   EXPECT_GT(home, 5u + 10u) << "a loop back takes more than ten steps";
 }
 
+TEST(SafeParking, NoReservationThatCouldNeverEndInARelease) {
+  // On aisles(): robot 0 stands on its goal (4,2) and robot 1 on its goal (1,2), inside the
+  // cells robot 0 would shut in. Walled together they would cut off robot 2's goal (3,2), so
+  // robot 0 cannot be released before robot 2 parks. Were robot 0 to reserve those cells, it
+  // would keep robot 2 out for good (warehouse-10-20 N=1000 locked rows this way).
+  Grid grid;
+  const RoutingGraph g = aisles(grid);
+  Instance inst;
+  inst.starts = {at(grid, 4, 2), at(grid, 1, 2), at(grid, 6, 4)};
+  inst.goals = {at(grid, 4, 2), at(grid, 1, 2), at(grid, 3, 2)};
+  ParkingOptions o;
+  o.stall_steps = 100;
+  const Parked res = park(g, inst, o);
+  EXPECT_EQ(res.report.status, PlanStatus::kSolved) << res.report.stall;
+}
+
 TEST(SafeParking, FillsAnAisleFromTheFarEnd) {
   Grid grid;
   const RoutingGraph g = aisles(grid);
