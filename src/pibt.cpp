@@ -22,7 +22,9 @@ Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t
       now_(goals_.size(), -1),
       next_(goals_.size(), -1),
       tie_(static_cast<std::size_t>(moves.size())),
-      demand_(static_cast<std::size_t>(moves.size()), 0) {
+      demand_(static_cast<std::size_t>(moves.size()), 0),
+      way_(goals_.size()),
+      way_from_(goals_.size(), -1) {
   for (double& t : tie_) t = rng_.uniform();
 }
 
@@ -70,25 +72,42 @@ void Pibt::mark_demand() {
     stamp_ = 1;
   }
   for (std::size_t i = 0; i < goals_.size(); ++i) {
-    std::int32_t v = now_[i];
+    const std::int32_t v = now_[i];
     if (v == kGone || v == goals_[i]) continue;
-    std::uint32_t d = dist_->get(i, v);
-    // Bounded: each hop lowers the distance; a penalty-weighted hop lowers it by more than 1.
-    for (std::size_t hop = 0; d != 0 && d != GoalDistances::kUnreachable && hop < demand_.size(); ++hop) {
-      std::int32_t best = -1;
-      std::uint32_t best_d = d;
-      for (std::int32_t u : moves_->out(v)) {
-        const std::uint32_t du = dist_->get(i, u);
-        if (du < best_d) {
-          best_d = du;
-          best = u;
-        }
+    auto& way = way_[i];
+    std::size_t from = 0;  // v is way_from_[i], or on the way traced from it
+    if (v != way_from_[i]) {
+      const auto at = std::find(way.begin(), way.end(), v);
+      if (at == way.end()) {
+        trace_way(i, v);
+      } else {
+        from = static_cast<std::size_t>(at - way.begin()) + 1;
       }
-      if (best < 0 || best == goals_[i]) break;
-      demand_[best] = stamp_;
-      v = best;
-      d = best_d;
     }
+    for (std::size_t k = from; k < way.size(); ++k) demand_[way[k]] = stamp_;
+  }
+}
+
+// Bounded: each hop lowers the distance; a penalty-weighted hop lowers it by more than 1.
+void Pibt::trace_way(std::size_t i, std::int32_t v) {
+  auto& way = way_[i];
+  way.clear();
+  way_from_[i] = v;
+  std::uint32_t d = dist_->get(i, v);
+  for (std::size_t hop = 0; d != 0 && d != GoalDistances::kUnreachable && hop < demand_.size(); ++hop) {
+    std::int32_t best = -1;
+    std::uint32_t best_d = d;
+    for (std::int32_t u : moves_->out(v)) {
+      const std::uint32_t du = dist_->get(i, u);
+      if (du < best_d) {
+        best_d = du;
+        best = u;
+      }
+    }
+    if (best < 0 || best == goals_[i]) break;
+    way.push_back(best);
+    v = best;
+    d = best_d;
   }
 }
 

@@ -44,6 +44,7 @@ class Pibt {
   bool push(std::int32_t i);  // PIBT for robot i; true when it found a cell
   void clear();
   void mark_demand();         // stay: cells on the robots' greedy ways to their goals
+  void trace_way(std::size_t i, std::int32_t v);
 
   const MoveTable* moves_;
   GoalDistances* dist_;
@@ -55,6 +56,10 @@ class Pibt {
   std::vector<std::int32_t> touched_;             // cells to clear before the next step
   std::vector<double> tie_;                       // per dense cell: random tie-breaker
   std::vector<std::uint32_t> demand_;             // per dense cell: stamp of the last mark
+  // Per robot: its greedy way from way_from_ (cells after it, up to before the goal). The way
+  // from a cell never changes, and a robot mostly moves along it, so it is traced once.
+  std::vector<std::vector<std::int32_t>> way_;
+  std::vector<std::int32_t> way_from_;
   std::uint32_t stamp_ = 0;
 };
 
