@@ -37,16 +37,15 @@ struct Timings {
   bool table = false;  // graph legs came from the junction table
 };
 
-void write_pairs_csv(const std::filesystem::path& file, const Grid& grid,
-                     const PathQualityReport& report) {
+void write_pairs_csv(const std::filesystem::path& file, const Grid& grid, const PathQualityReport& report) {
   write_file_atomic(file, [&](std::ostream& out) {
     out << "start_x,start_y,goal_x,goal_y,bfs_distance,route_length,ratio,bucket\n";
     for (const PathQualityPair& p : report.pairs) {
       const Point s = grid.point(p.start);
       const Point g = grid.point(p.goal);
       const std::string ratio = p.route_length < 0 ? "nan" : fmt::format("{:.6f}", p.ratio);
-      out << fmt::format("{},{},{},{},{},{},{},{}\n", s.x, s.y, g.x, g.y, p.bfs_distance,
-                         p.route_length, ratio, kPathQualityBuckets[p.bucket].name);
+      out << fmt::format("{},{},{},{},{},{},{},{}\n", s.x, s.y, g.x, g.y, p.bfs_distance, p.route_length,
+                         ratio, kPathQualityBuckets[p.bucket].name);
     }
   });
 }
@@ -55,8 +54,8 @@ void write_summary_csv(const std::filesystem::path& file, const PathQualityRepor
   write_file_atomic(file, [&](std::ostream& out) {
     out << "bucket,count,mean,median,p5,p95\n";
     for (const BucketSummary& b : report.buckets) {
-      out << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f}\n", b.bucket, b.count, b.mean,
-                         b.median, b.p5, b.p95);
+      out << fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f}\n", b.bucket, b.count, b.mean, b.median, b.p5,
+                         b.p95);
     }
   });
 }
@@ -64,33 +63,35 @@ void write_summary_csv(const std::filesystem::path& file, const PathQualityRepor
 std::string summary_table(const PathQualityReport& report) {
   std::string t = "| bucket | count | mean | median | p5 | p95 |\n|---|---:|---:|---:|---:|---:|\n";
   for (const BucketSummary& b : report.buckets) {
-    t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n", b.bucket, b.count,
-                     b.mean, b.median, b.p5, b.p95);
+    t += fmt::format("| {} | {} | {:.4f} | {:.4f} | {:.4f} | {:.4f} |\n", b.bucket, b.count, b.mean, b.median,
+                     b.p5, b.p95);
   }
   return t;
 }
 
-void write_summary_md(const std::filesystem::path& file, const std::string& source,
-                      const PathQualityArgs& a, const PathQualityReport& report,
-                      const Timings& t, const RouterStats& st, std::size_t unroutable) {
+void write_summary_md(const std::filesystem::path& file, const std::string& source, const PathQualityArgs& a,
+                      const PathQualityReport& report, const Timings& t, const RouterStats& st,
+                      std::size_t unroutable) {
   write_file_atomic(file, [&](std::ostream& out) {
     out << "# Path quality: " << source << "\n\n";
     out << "Route moves / shortest 4-connected grid distance (BFS, undirected), per distance "
            "bucket.\n\n";
     out << summary_table(report) << '\n';
-    out << fmt::format("- pairs per bucket asked: {}, seed {}, k = {}, radius = {}\n", a.pairs,
-                       a.seed, a.router.k, a.router.radius);
-    out << fmt::format("- graph build {:.1f} ms, router prepare {:.1f} ms, routing all pairs "
-                       "{:.2f} ms ({} thread(s))\n",
-                       t.graph_ms, t.prepare_ms, t.route_ms, a.router.threads);
+    out << fmt::format("- pairs per bucket asked: {}, seed {}, k = {}, radius = {}\n", a.pairs, a.seed,
+                       a.router.k, a.router.radius);
+    out << fmt::format(
+        "- graph build {:.1f} ms, router prepare {:.1f} ms, routing all pairs "
+        "{:.2f} ms ({} thread(s))\n",
+        t.graph_ms, t.prepare_ms, t.route_ms, a.router.threads);
     const std::uint64_t queries = st.cache_hits + st.cache_misses;
-    out << fmt::format("- graph legs from {}; search expansions {}, table lookups {}, cache hits "
-                       "{}, misses {} (hit rate {})\n",
-                       t.table ? "the prepared junction table" : "A* + (entry, exit) cache",
-                       st.expansions, st.table_lookups, st.cache_hits, st.cache_misses,
-                       queries ? fmt::format("{:.1f}%", 100.0 * static_cast<double>(st.cache_hits) /
-                                                            static_cast<double>(queries))
-                               : std::string("n/a"));
+    out << fmt::format(
+        "- graph legs from {}; search expansions {}, table lookups {}, cache hits "
+        "{}, misses {} (hit rate {})\n",
+        t.table ? "the prepared junction table" : "A* + (entry, exit) cache", st.expansions, st.table_lookups,
+        st.cache_hits, st.cache_misses,
+        queries ? fmt::format("{:.1f}%",
+                              100.0 * static_cast<double>(st.cache_hits) / static_cast<double>(queries))
+                : std::string("n/a"));
     if (unroutable > 0) out << fmt::format("- **{} pairs could not be routed**\n", unroutable);
   });
 }
@@ -122,17 +123,15 @@ int run_path_quality(const PathQualityArgs& a) {
   write_pairs_csv(out / "pairs.csv", grid, report);
   write_summary_csv(out / "summary.csv", report);
   write_summary_md(out / "summary.md", source, a, report, t, router.stats(), unroutable);
-  run_plot_script("path_quality.py", {(out / "pairs.csv").string(),
-                                      (out / "path_quality.png").string(),
+  run_plot_script("path_quality.py", {(out / "pairs.csv").string(), (out / "path_quality.png").string(),
                                       "Path quality: " + source});
-  fmt::print("path quality on {} ({} pairs, seed {}, k={}, radius={})\n", source,
-             report.pairs.size(), a.seed, a.router.k, a.router.radius);
+  fmt::print("path quality on {} ({} pairs, seed {}, k={}, radius={})\n", source, report.pairs.size(), a.seed,
+             a.router.k, a.router.radius);
   fmt::print("{}", summary_table(report));
-  fmt::print("graph build {:.1f} ms, prepare {:.1f} ms, routing {:.2f} ms; results in {}\n",
-             t.graph_ms, t.prepare_ms, t.route_ms, out.string());
+  fmt::print("graph build {:.1f} ms, prepare {:.1f} ms, routing {:.2f} ms; results in {}\n", t.graph_ms,
+             t.prepare_ms, t.route_ms, out.string());
   if (unroutable > 0) {
-    fmt::print(stderr, "error: {} sampled pairs could not be routed on the directed graph\n",
-               unroutable);
+    fmt::print(stderr, "error: {} sampled pairs could not be routed on the directed graph\n", unroutable);
     return kExitFailed;
   }
   return kExitOk;
@@ -142,13 +141,13 @@ int run_path_quality(const PathQualityArgs& a) {
 
 void add_path_quality_bench(CLI::App& bench, Runner& run) {
   auto args = std::make_shared<PathQualityArgs>();
-  CLI::App* cmd = bench.add_subcommand(
-      "path-quality", "Route length over shortest grid distance, per distance bucket");
+  CLI::App* cmd =
+      bench.add_subcommand("path-quality", "Route length over shortest grid distance, per distance bucket");
   auto* map = cmd->add_option("--map", args->map, "MovingAI .map file")->check(CLI::ExistingFile);
   std::string presets;
   for (const auto& n : warehouse_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
-  auto* preset = cmd->add_option("--preset", args->preset,
-                                 "Generated warehouse instead of a map file: " + presets);
+  auto* preset =
+      cmd->add_option("--preset", args->preset, "Generated warehouse instead of a map file: " + presets);
   map->excludes(preset);
   cmd->add_option("--pairs", args->pairs, "Start-goal pairs per distance bucket")
       ->capture_default_str()

@@ -174,8 +174,12 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
   using harness::TrafficOptions;
   add_protocol<FixedSceneOptions>(
       bench, run,
-      {"fixed-scene", "One warehouse, N = 100..1000, several seeds (paper Table I, Fig. 3)", 600.0,
-       "--time-limit", true, {"stay", "vanish", "both"}},
+      {"fixed-scene",
+       "One warehouse, N = 100..1000, several seeds (paper Table I, Fig. 3)",
+       600.0,
+       "--time-limit",
+       true,
+       {"stay", "vanish", "both"}},
       [](CLI::App* cmd, FixedSceneOptions& o) {
         cmd->add_option("--n", o.ns, "Fleet sizes, comma separated (default 100,200,...,1000)")
             ->delimiter(',')
@@ -193,17 +197,18 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
       });
   add_protocol<BudgetOptions>(
       bench, run,
-      {"budget", "Double N from --start until a run fails or exceeds the budget (Table II)", 600.0,
-       "--budget", true, {"stay", "vanish"}},
+      {"budget",
+       "Double N from --start until a run fails or exceeds the budget (Table II)",
+       600.0,
+       "--budget",
+       true,
+       {"stay", "vanish"}},
       [](CLI::App* cmd, BudgetOptions& o) {
         cmd->add_option("--start", o.start, "First fleet size")
             ->check(CLI::PositiveNumber)
             ->capture_default_str();
-        cmd->add_option("--max-n", o.max_n, "Stop doubling above this N (0: no cap)")
-            ->capture_default_str();
-        cmd->add_option("--seed", o.seed, "Instance seed")
-            ->check(unsigned_integer())
-            ->capture_default_str();
+        cmd->add_option("--max-n", o.max_n, "Stop doubling above this N (0: no cap)")->capture_default_str();
+        cmd->add_option("--seed", o.seed, "Instance seed")->check(unsigned_integer())->capture_default_str();
       },
       [](BudgetOptions& o, const std::string& variant) {
         o.variant = *parse_variant(variant);
@@ -211,13 +216,15 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
       });
   add_protocol<TrafficOptions>(
       bench, run,
-      {"traffic", "Occupancy and contention heatmaps for one instance (paper Fig. 5)", 600.0,
-       "--time-limit", true, {"stay", "vanish"}},
+      {"traffic",
+       "Occupancy and contention heatmaps for one instance (paper Fig. 5)",
+       600.0,
+       "--time-limit",
+       true,
+       {"stay", "vanish"}},
       [](CLI::App* cmd, TrafficOptions& o) {
         cmd->add_option("--n", o.n, "Fleet size")->check(CLI::PositiveNumber)->capture_default_str();
-        cmd->add_option("--seed", o.seed, "Instance seed")
-            ->check(unsigned_integer())
-            ->capture_default_str();
+        cmd->add_option("--seed", o.seed, "Instance seed")->check(unsigned_integer())->capture_default_str();
       },
       [](TrafficOptions& o, const std::string& variant) {
         o.variant = *parse_variant(variant);
@@ -226,12 +233,9 @@ void add_bench_protocol_commands(CLI::App& bench, Runner& run) {
   auto scens = std::make_shared<std::vector<std::string>>();
   auto movingai_map = std::make_shared<std::string>();
   add_protocol<MovingaiOptions>(
-      bench, run,
-      {"movingai", "MovingAI map and scens, first N rows, stay", 60.0, "--time-limit", false, {}},
+      bench, run, {"movingai", "MovingAI map and scens, first N rows, stay", 60.0, "--time-limit", false, {}},
       [scens, movingai_map](CLI::App* cmd, MovingaiOptions& o) {
-        cmd->add_option("--map", *movingai_map, "MovingAI .map")
-            ->required()
-            ->check(CLI::ExistingFile);
+        cmd->add_option("--map", *movingai_map, "MovingAI .map")->required()->check(CLI::ExistingFile);
         cmd->add_option("--scens", *scens, "Scen files, comma separated")
             ->required()
             ->delimiter(',')

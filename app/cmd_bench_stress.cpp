@@ -35,9 +35,10 @@ void add_stress_bench(CLI::App& bench, Runner& run) {
   cmd->callback([&run, o, out] {
     run = [o, out] {
       o->out_dir = *out;
-      o->command_line = fmt::format("tracs bench stress --count {} --seed {} --time-limit {} "
-                                    "--max-density {} --out {}",
-                                    o->count, o->seed, o->time_limit_s, o->max_density, *out);
+      o->command_line = fmt::format(
+          "tracs bench stress --count {} --seed {} --time-limit {} "
+          "--max-density {} --out {}",
+          o->count, o->seed, o->time_limit_s, o->max_density, *out);
       const harness::StressSummary s = harness::run_stress(*o);
       std::cout << fmt::format(
           "stress: {} runs: solved {} unsolved {} invalid {} crashed {} hung {} error {} "

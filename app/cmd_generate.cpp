@@ -24,8 +24,8 @@ struct WarehouseArgs {
   std::string preset;
   std::string out;
   // Each set option overrides the preset's (or the default layout's) value.
-  std::optional<int> shelf_length, shelf_depth, aisle_width, cross_aisle_width, block_rows,
-      block_cols, border, workstation_left, workstation_right, workstation_width;
+  std::optional<int> shelf_length, shelf_depth, aisle_width, cross_aisle_width, block_rows, block_cols,
+      border, workstation_left, workstation_right, workstation_width;
   bool no_wall = false;
 };
 
@@ -63,9 +63,9 @@ int run_generate_warehouse(const WarehouseArgs& a) {
   }
   write_file_atomic(a.out, [&](std::ostream& os) { write_map(os, grid); });
   const Components comp = connected_components(grid);
-  std::cout << fmt::format("wrote {}: height {} x width {}, {} free cells, {} free region{}\n",
-                           a.out, grid.height(), grid.width(), grid.free_count(),
-                           comp.size.size(), comp.size.size() == 1 ? "" : "s");
+  std::cout << fmt::format("wrote {}: height {} x width {}, {} free cells, {} free region{}\n", a.out,
+                           grid.height(), grid.width(), grid.free_count(), comp.size.size(),
+                           comp.size.size() == 1 ? "" : "s");
   return kExitOk;
 }
 
@@ -100,16 +100,26 @@ void add_warehouse(CLI::App& gen, Runner& run) {
   const WarehouseLayout d;  // defaults without --preset
   cmd->add_option("--preset", a->preset, "preset (height x width): " + names);
   cmd->add_option("-o,--output", a->out, "output .map file")->required();
-  cmd->add_option("--shelf-length", a->shelf_length, fmt::format("{} (default {})", "cells of a shelf block along its aisle", d.shelf_length));
-  cmd->add_option("--shelf-depth", a->shelf_depth, fmt::format("{} (default {})", "rows of a shelf block", d.shelf_depth));
-  cmd->add_option("--aisle-width", a->aisle_width, fmt::format("{} (default {})", "free rows between shelf blocks", d.aisle_width));
-  cmd->add_option("--cross-aisle-width", a->cross_aisle_width, fmt::format("{} (default {})", "free columns between shelf blocks", d.cross_aisle_width));
-  cmd->add_option("--block-rows", a->block_rows, fmt::format("{} (default {})", "shelf blocks top to bottom", d.block_rows));
-  cmd->add_option("--block-cols", a->block_cols, fmt::format("{} (default {})", "shelf blocks left to right", d.block_cols));
-  cmd->add_option("--border", a->border, fmt::format("{} (default {})", "free corridor around the shelf area", d.border));
-  cmd->add_option("--workstation-width", a->workstation_width, fmt::format("{} (default {})", "open area at each side", d.workstation_left));
-  cmd->add_option("--workstation-left", a->workstation_left, fmt::format("{} (default {})", "open area at the left", d.workstation_left));
-  cmd->add_option("--workstation-right", a->workstation_right, fmt::format("{} (default {})", "open area at the right", d.workstation_right));
+  cmd->add_option("--shelf-length", a->shelf_length,
+                  fmt::format("{} (default {})", "cells of a shelf block along its aisle", d.shelf_length));
+  cmd->add_option("--shelf-depth", a->shelf_depth,
+                  fmt::format("{} (default {})", "rows of a shelf block", d.shelf_depth));
+  cmd->add_option("--aisle-width", a->aisle_width,
+                  fmt::format("{} (default {})", "free rows between shelf blocks", d.aisle_width));
+  cmd->add_option("--cross-aisle-width", a->cross_aisle_width,
+                  fmt::format("{} (default {})", "free columns between shelf blocks", d.cross_aisle_width));
+  cmd->add_option("--block-rows", a->block_rows,
+                  fmt::format("{} (default {})", "shelf blocks top to bottom", d.block_rows));
+  cmd->add_option("--block-cols", a->block_cols,
+                  fmt::format("{} (default {})", "shelf blocks left to right", d.block_cols));
+  cmd->add_option("--border", a->border,
+                  fmt::format("{} (default {})", "free corridor around the shelf area", d.border));
+  cmd->add_option("--workstation-width", a->workstation_width,
+                  fmt::format("{} (default {})", "open area at each side", d.workstation_left));
+  cmd->add_option("--workstation-left", a->workstation_left,
+                  fmt::format("{} (default {})", "open area at the left", d.workstation_left));
+  cmd->add_option("--workstation-right", a->workstation_right,
+                  fmt::format("{} (default {})", "open area at the right", d.workstation_right));
   cmd->add_flag("--no-wall", a->no_wall, "no ring of blocked cells around the map");
   cmd->callback([a, &run] { run = [a] { return run_generate_warehouse(*a); }; });
 }

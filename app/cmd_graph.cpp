@@ -80,17 +80,18 @@ void print_report(const std::string& map, const BuiltGraph& built) {
   fmt::print("junctions           {}\n", r.junctions);
   fmt::print("edges               {}\n", r.edges);
   fmt::print("one-way cells       {}\n", r.one_way_cells);
-  fmt::print("two-way cells       {} in {} segments ({} bridge links)\n", r.two_way_cells,
-             r.segments, r.bridge_links);
+  fmt::print("two-way cells       {} in {} segments ({} bridge links)\n", r.two_way_cells, r.segments,
+             r.bridge_links);
   if (r.bare_two_way_links > 0) {
     fmt::print("bare two-way links  {} (two-way links outside any segment)\n", r.bare_two_way_links);
   }
   fmt::print("open-area cells     {}\n", r.open_area_cells);
-  fmt::print("strong components   {} over {} free regions: {}\n", r.components,
-             r.free_components, r.strongly_connected ? "strongly connected" : "NOT strongly connected");
-  fmt::print("repaired cells      {} ({} lanes reversed, {} pieces made two-way; {} corner "
-             "conflicts)\n",
-             r.repaired_cells.size(), r.flipped_lanes, r.two_way_repairs, r.corner_conflicts);
+  fmt::print("strong components   {} over {} free regions: {}\n", r.components, r.free_components,
+             r.strongly_connected ? "strongly connected" : "NOT strongly connected");
+  fmt::print(
+      "repaired cells      {} ({} lanes reversed, {} pieces made two-way; {} corner "
+      "conflicts)\n",
+      r.repaired_cells.size(), r.flipped_lanes, r.two_way_repairs, r.corner_conflicts);
   fmt::print("build time          {:.2f} ms\n", r.build_ms);
 }
 

@@ -43,9 +43,10 @@ int time_limit_before_planning(const PlanArgs& args, const char* phase,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::cout << fmt::format("not solved (time_limit) at-goal={} planning_ms=0.0 elapsed_ms={:.1f}\n",
                            args.at_goal, ms);
-  std::cerr << fmt::format("time_limit: {} s passed during {} ({:.0f} ms after the start); no plan "
-                           "written\n",
-                           args.options.time_limit_s, phase, ms);
+  std::cerr << fmt::format(
+      "time_limit: {} s passed during {} ({:.0f} ms after the start); no plan "
+      "written\n",
+      args.options.time_limit_s, phase, ms);
   return kExitFailed;
 }
 
@@ -84,9 +85,8 @@ int run_plan(PlanArgs& args) {
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
       "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} parking={}\n",
-      solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(),
-      m.success_rate, m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms,
-      m.peak_rss_mb,
+      solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
+      m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished)
                       : std::string("unused"),
@@ -110,15 +110,13 @@ int run_plan(PlanArgs& args) {
     if (args.options.variant != Variant::kStay) {
       std::cerr << "warning: -o writes the text format of stay plans only; use --json for vanish\n";
     } else {
-      write_file_atomic(args.text_out, [&](std::ostream& out) {
-        write_solution_text(out, grid, inst, res.solution, meta);
-      });
+      write_file_atomic(args.text_out,
+                        [&](std::ostream& out) { write_solution_text(out, grid, inst, res.solution, meta); });
     }
   }
   if (!args.json_out.empty() && res.solution.paths.size() == inst.size()) {
-    write_file_atomic(args.json_out, [&](std::ostream& out) {
-      write_solution_json(out, grid, inst, res.solution, meta);
-    });
+    write_file_atomic(args.json_out,
+                      [&](std::ostream& out) { write_solution_json(out, grid, inst, res.solution, meta); });
   }
   return solved ? kExitOk : kExitFailed;
 }
@@ -137,9 +135,7 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   ->check(unsigned_integer())
                   ->check(CLI::PositiveNumber);
   scen->excludes(rnd);
-  cmd->add_option("--seed", args->seed, "seed of --random")
-      ->check(unsigned_integer())
-      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of --random")->check(unsigned_integer())->capture_default_str();
   cmd->add_option("--at-goal", args->at_goal, "stay (occupy the goal) or vanish (leave the floor)")
       ->check(CLI::IsMember({"stay", "vanish"}))
       ->capture_default_str();

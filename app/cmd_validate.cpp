@@ -81,18 +81,15 @@ int run_validate(const ValidateArgs& args) {
 
 void add_validate_command(CLI::App& app, Runner& run) {
   auto args = std::make_shared<ValidateArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "validate", "Check a plan (lacam3 text or TRACS JSON) against a map and scen");
+  CLI::App* cmd =
+      app.add_subcommand("validate", "Check a plan (lacam3 text or TRACS JSON) against a map and scen");
   cmd->add_option("--map", args->map, "MovingAI .map file")->required();
-  cmd->add_option("--scen", args->scen, "MovingAI .scen file (its first N rows are the robots)")
-      ->required();
+  cmd->add_option("--scen", args->scen, "MovingAI .scen file (its first N rows are the robots)")->required();
   cmd->add_option("-N,--agents", args->n, "number of robots")->required()->check(CLI::PositiveNumber);
   cmd->add_option("--solution", args->solution, "plan file (format detected by content)")->required();
-  cmd->add_option("--variant", args->variant,
-                  "stay|vanish (default: the JSON's \"variant\", stay for text)")
+  cmd->add_option("--variant", args->variant, "stay|vanish (default: the JSON's \"variant\", stay for text)")
       ->check(CLI::IsMember({"stay", "vanish"}));
-  cmd->add_option("--max-violations", args->max_violations,
-                  "violations to list before stopping (0: all)")
+  cmd->add_option("--max-violations", args->max_violations, "violations to list before stopping (0: all)")
       ->capture_default_str();
   cmd->callback([args, &run] { run = [args] { return run_validate(*args); }; });
 }

@@ -97,9 +97,8 @@ void draw_legend(cairo_t* cr, double top, double width) {
   const struct {
     Rgb color;
     const char* text;
-  } items[] = {{kEastColor, "east"},      {kWestColor, "west"},
-               {kSouthColor, "south"},    {kNorthColor, "north"},
-               {kTwoWayColor, "two-way"}, {kBlockedColor, "blocked"}};
+  } items[] = {{kEastColor, "east"},   {kWestColor, "west"},      {kSouthColor, "south"},
+               {kNorthColor, "north"}, {kTwoWayColor, "two-way"}, {kBlockedColor, "blocked"}};
   const double box = 14;
   double x = 8;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -131,20 +130,18 @@ void render_graph_png(const BuiltGraph& built, const std::filesystem::path& file
                       const RenderOptions& options) {
   const RoutingGraph& g = built.graph;
   const Grid& grid = g.grid();
-  const int s = options.cell_px > 0
-                    ? options.cell_px
-                    : std::clamp(2400 / std::max(grid.width(), grid.height()), 1, 24);
+  const int s =
+      options.cell_px > 0 ? options.cell_px : std::clamp(2400 / std::max(grid.width(), grid.height()), 1, 24);
   const int legend = 32;
   const int width = std::max(grid.width() * s, 900);
   const int height = grid.height() * s + legend;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height), &cairo_surface_destroy);
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("cannot create a " + std::to_string(width) + "x" +
-                             std::to_string(height) + " image for " + file.string());
+    throw std::runtime_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " image for " + file.string());
   }
-  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cairo_create(surface.get()),
-                                                         &cairo_destroy);
+  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> ctx(cairo_create(surface.get()), &cairo_destroy);
   cairo_t* cr = ctx.get();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -173,8 +170,7 @@ void render_graph_png(const BuiltGraph& built, const std::filesystem::path& file
   ctx.reset();
   cairo_surface_flush(surface.get());
   write_file_atomic(file, [&](std::ostream& out) {
-    if (cairo_surface_write_to_png_stream(surface.get(), write_chunk, &out) !=
-        CAIRO_STATUS_SUCCESS) {
+    if (cairo_surface_write_to_png_stream(surface.get(), write_chunk, &out) != CAIRO_STATUS_SUCCESS) {
       throw std::runtime_error("cannot encode PNG for " + file.string());
     }
   });

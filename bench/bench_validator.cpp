@@ -20,8 +20,8 @@ void BM_ValidateRotatingBlocks(benchmark::State& state) {
     benchmark::DoNotOptimize(report.soc);
   }
   state.counters["robots"] = static_cast<double>(inst.size());
-  state.counters["robot_steps"] = benchmark::Counter(
-      static_cast<double>(inst.size()) * steps, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["robot_steps"] = benchmark::Counter(static_cast<double>(inst.size()) * steps,
+                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ValidateRotatingBlocks)->Args({142, 2000})->Unit(benchmark::kMillisecond);
 

@@ -19,8 +19,8 @@ struct RotatingPlan {
 };
 
 inline RotatingPlan rotating_plan(int side, int steps) {  // side even
-  RotatingPlan p{Grid(side, side, std::vector<std::uint8_t>(static_cast<std::size_t>(side) * side, 1)),
-                 {}, {}};
+  RotatingPlan p{
+      Grid(side, side, std::vector<std::uint8_t>(static_cast<std::size_t>(side) * side, 1)), {}, {}};
   const int dx[4] = {0, 1, 1, 0};  // clockwise corners of a block
   const int dy[4] = {0, 0, 1, 1};
   for (int by = 0; by < side; by += 2) {

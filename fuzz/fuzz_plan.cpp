@@ -89,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const tracs::BuiltGraph built = tracs::build_routing_graph(grid);
   const tracs::PlanResult res = tracs::solve(built, inst, opt);
   if (res.status == tracs::PlanStatus::kTimeLimit) __builtin_trap();  // a hang in the making
-  if (res.solution.paths.empty()) return 0;  // e.g. no route: nothing was scheduled
+  if (res.solution.paths.empty()) return 0;                           // e.g. no route: nothing was scheduled
   tracs::ValidationOptions vo;
   vo.max_violations = 0;
   const tracs::ValidationReport rep = tracs::validate_solution(grid, inst, res.solution, vo);

@@ -1,7 +1,7 @@
 // Arbitrary paths (any cell ids, any lengths, any robot count) straight into the validator:
 // it must answer, never crash, and a plan it calls valid must be conflict-free by a naive check.
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include "tracs/validator.hpp"

@@ -19,8 +19,8 @@ std::filesystem::path write_instance_map(const Grid& grid, const std::string& la
 }
 
 BenchInstance seeded_instance(const Grid& grid, const std::string& label,
-                              const std::filesystem::path& map_file, std::size_t n,
-                              std::uint64_t seed, const std::filesystem::path& dir) {
+                              const std::filesystem::path& map_file, std::size_t n, std::uint64_t seed,
+                              const std::filesystem::path& dir) {
   BenchInstance b;
   b.map_label = label;
   b.scen_label = "random";

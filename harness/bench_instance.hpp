@@ -30,8 +30,8 @@ std::filesystem::path write_instance_map(const Grid& grid, const std::string& la
 
 // random_instance(grid, n, seed), written as DIR/instances/<label>-n<n>-s<seed>.scen.
 BenchInstance seeded_instance(const Grid& grid, const std::string& label,
-                              const std::filesystem::path& map_file, std::size_t n,
-                              std::uint64_t seed, const std::filesystem::path& dir);
+                              const std::filesystem::path& map_file, std::size_t n, std::uint64_t seed,
+                              const std::filesystem::path& dir);
 
 // The first n rows of an existing scen (MovingAI); peers read the same files.
 BenchInstance scen_instance(const Grid& grid, const std::filesystem::path& map_file,

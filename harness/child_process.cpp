@@ -16,10 +16,14 @@ namespace tracs::harness {
 
 std::string to_string(ChildStatus s) {
   switch (s) {
-    case ChildStatus::kExited: return "exited";
-    case ChildStatus::kTimedOut: return "timeout";
-    case ChildStatus::kSignaled: return "signaled";
-    default: return "not_started";
+    case ChildStatus::kExited:
+      return "exited";
+    case ChildStatus::kTimedOut:
+      return "timeout";
+    case ChildStatus::kSignaled:
+      return "signaled";
+    default:
+      return "not_started";
   }
 }
 
@@ -167,9 +171,8 @@ ChildResult run_shell(const std::string& command, std::chrono::milliseconds time
   if (pid == 0) {
     ::setpgid(0, 0);
     const int in = ::open("/dev/null", O_RDONLY);
-    const int out = log_file.empty()
-                        ? ::open("/dev/null", O_WRONLY)
-                        : ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int out = log_file.empty() ? ::open("/dev/null", O_WRONLY)
+                                     : ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (in >= 0) ::dup2(in, 0);
     if (out >= 0) {
       ::dup2(out, 1);

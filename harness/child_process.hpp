@@ -20,11 +20,11 @@ std::string to_string(ChildStatus s);
 
 struct ChildResult {
   ChildStatus status = ChildStatus::kNotStarted;
-  int exit_code = -1;     // when kExited
-  int signal = 0;         // when kSignaled
-  double wall_ms = 0.0;   // fork to reap
+  int exit_code = -1;    // when kExited
+  int signal = 0;        // when kSignaled
+  double wall_ms = 0.0;  // fork to reap
   double peak_rss_mb = 0.0;
-  std::string output;     // what the child wrote to its result pipe (run_in_child only)
+  std::string output;  // what the child wrote to its result pipe (run_in_child only)
 };
 
 // Runs work() in a forked child and returns what it wrote to `out` (its result channel, a pipe

@@ -23,8 +23,8 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
 
 void CsvWriter::append(const std::vector<std::string>& fields) {
   if (fields.size() != columns_.size()) {
-    throw std::invalid_argument("CSV row has " + std::to_string(fields.size()) +
-                                " fields for " + std::to_string(columns_.size()) + " columns");
+    throw std::invalid_argument("CSV row has " + std::to_string(fields.size()) + " fields for " +
+                                std::to_string(columns_.size()) + " columns");
   }
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (i) out_ << ',';

@@ -8,8 +8,7 @@ namespace tracs::harness {
 
 namespace {
 
-constexpr std::array<std::string_view, 6> kPlaceholders = {"map", "scen", "n",
-                                                            "seed", "time_limit", "out"};
+constexpr std::array<std::string_view, 6> kPlaceholders = {"map", "scen", "n", "seed", "time_limit", "out"};
 
 bool safe_word_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
@@ -82,29 +81,31 @@ PeerSpec parse_peer(const std::string& arg) {
     throw std::invalid_argument("--peer " + p.name + ": the command is empty");
   }
   bool has_out = false;
-  scan(p.command, [](const std::string&) {}, [&](const std::string& n) {
-    bool known = false;
-    for (auto k : kPlaceholders) known = known || n == k;
-    if (!known) {
-      throw std::invalid_argument("--peer " + p.name + ": unknown placeholder {" + n +
-                                  "} (use {map} {scen} {n} {seed} {time_limit} {out})");
-    }
-    has_out = has_out || n == "out";
-  });
+  scan(
+      p.command, [](const std::string&) {},
+      [&](const std::string& n) {
+        bool known = false;
+        for (auto k : kPlaceholders) known = known || n == k;
+        if (!known) {
+          throw std::invalid_argument("--peer " + p.name + ": unknown placeholder {" + n +
+                                      "} (use {map} {scen} {n} {seed} {time_limit} {out})");
+        }
+        has_out = has_out || n == "out";
+      });
   if (!has_out) {
-    throw std::invalid_argument("--peer " + p.name +
-                                ": the command must write its plan to {out}");
+    throw std::invalid_argument("--peer " + p.name + ": the command must write its plan to {out}");
   }
   return p;
 }
 
-std::string expand_command(const std::string& tmpl,
-                           const std::map<std::string, std::string>& values) {
+std::string expand_command(const std::string& tmpl, const std::map<std::string, std::string>& values) {
   std::string out;
-  scan(tmpl, [&](const std::string& t) { out += t; }, [&](const std::string& n) {
-    const auto it = values.find(n);
-    out += it == values.end() ? "{" + n + "}" : shell_word(it->second);
-  });
+  scan(
+      tmpl, [&](const std::string& t) { out += t; },
+      [&](const std::string& n) {
+        const auto it = values.find(n);
+        out += it == values.end() ? "{" + n + "}" : shell_word(it->second);
+      });
   return out;
 }
 

@@ -10,8 +10,8 @@
 
 namespace tracs::harness {
 
-PlanCheck check_plan_file(const Grid& grid, const Instance& inst,
-                          const std::filesystem::path& plan_file, Variant variant) {
+PlanCheck check_plan_file(const Grid& grid, const Instance& inst, const std::filesystem::path& plan_file,
+                          Variant variant) {
   PlanCheck c;
   SolutionFile file;
   try {
@@ -40,8 +40,8 @@ PlanCheck check_plan_file(const Grid& grid, const Instance& inst,
     c.only_goal_violations = c.only_goal_violations && v.kind == ViolationKind::kWrongGoal;
   }
   if (!rep.valid && !rep.violations.empty()) {
-    c.error = fmt::format("{} violation(s), first: {}", rep.violations.size(),
-                          rep.violations.front().describe());
+    c.error =
+        fmt::format("{} violation(s), first: {}", rep.violations.size(), rep.violations.front().describe());
   }
   return c;
 }

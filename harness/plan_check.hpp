@@ -27,7 +27,7 @@ struct PlanCheck {
 };
 
 // Text format (lacam3) for stay, JSON for vanish.
-PlanCheck check_plan_file(const Grid& grid, const Instance& inst,
-                          const std::filesystem::path& plan_file, Variant variant);
+PlanCheck check_plan_file(const Grid& grid, const Instance& inst, const std::filesystem::path& plan_file,
+                          Variant variant);
 
 }  // namespace tracs::harness

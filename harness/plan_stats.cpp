@@ -31,8 +31,7 @@ PlanStats plan_stats(const Grid& grid, const Instance& inst, const Solution& sol
     }
   }
   s.robots_at_goal = static_cast<std::int64_t>(at_goal);
-  s.success_rate = inst.size() ? static_cast<double>(at_goal) / static_cast<double>(inst.size())
-                               : 1.0;
+  s.success_rate = inst.size() ? static_cast<double>(at_goal) / static_cast<double>(inst.size()) : 1.0;
   return s;
 }
 

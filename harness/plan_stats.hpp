@@ -12,10 +12,10 @@
 namespace tracs::harness {
 
 struct PlanStats {
-  std::int64_t robots_at_goal = 0;  // robots whose path ends on their goal
-  double success_rate = 0.0;        // robots_at_goal / N
-  std::int64_t cell_visits = 0;     // cells entered, summed over robots (the start not counted)
-  std::int64_t held_events = 0;     // (robot, step) waits of a robot that moves again later
+  std::int64_t robots_at_goal = 0;            // robots whose path ends on their goal
+  double success_rate = 0.0;                  // robots_at_goal / N
+  std::int64_t cell_visits = 0;               // cells entered, summed over robots (the start not counted)
+  std::int64_t held_events = 0;               // (robot, step) waits of a robot that moves again later
   std::vector<std::int32_t> visits_per_cell;  // entries per cell; sums to cell_visits
   std::vector<std::int32_t> held_per_cell;    // held events by the cell the robot waited on
 };

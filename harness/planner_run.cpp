@@ -12,19 +12,16 @@
 
 namespace tracs::harness {
 
-double kill_after_s(double time_limit_s) {
-  return time_limit_s + std::clamp(0.1 * time_limit_s, 1.0, 30.0);
-}
+double kill_after_s(double time_limit_s) { return time_limit_s + std::clamp(0.1 * time_limit_s, 1.0, 30.0); }
 
 namespace {
 
 std::string run_stem(const Planner& p, const BenchInstance& inst, Variant v) {
-  return fmt::format("{}-{}-{}-n{}-s{}-{}", p.name, inst.map_label, inst.scen_label, inst.n,
-                     inst.seed, to_string(v));
+  return fmt::format("{}-{}-{}-n{}-s{}-{}", p.name, inst.map_label, inst.scen_label, inst.n, inst.seed,
+                     to_string(v));
 }
 
-RunRecord base_record(const Planner& p, const BenchInstance& inst, Variant v,
-                      const RunSettings& s) {
+RunRecord base_record(const Planner& p, const BenchInstance& inst, Variant v, const RunSettings& s) {
   RunRecord r;
   r.protocol = s.protocol;
   r.planner = p.name;
@@ -89,16 +86,15 @@ RunResult run_planner(const Planner& planner, const BenchInstance& inst, Variant
       plans / (stem + (variant == Variant::kVanish && planner.is_tracs() ? ".json" : ".txt"));
   std::error_code ec;
   std::filesystem::remove(plan_file, ec);  // a stale plan must never be judged
-  const auto kill_after = std::chrono::milliseconds(
-      static_cast<std::int64_t>(kill_after_s(s.time_limit_s) * 1000.0));
+  const auto kill_after =
+      std::chrono::milliseconds(static_cast<std::int64_t>(kill_after_s(s.time_limit_s) * 1000.0));
 
   ChildResult c;
   TracsChildReport info;
   if (planner.is_tracs()) {
     c = run_in_child(
         [&](std::string& res) {
-          res = tracs_child_main(*inst.grid, inst.robots, variant, s.tracs, s.time_limit_s,
-                                 plan_file);
+          res = tracs_child_main(*inst.grid, inst.robots, variant, s.tracs, s.time_limit_s, plan_file);
         },
         kill_after);
     if (c.status == ChildStatus::kExited && c.exit_code == 0) {
@@ -110,13 +106,13 @@ RunResult run_planner(const Planner& planner, const BenchInstance& inst, Variant
   } else {
     const auto logs = s.out_dir / "logs";
     std::filesystem::create_directories(logs);
-    const std::string cmd = expand_command(
-        planner.command, {{"map", inst.map_file.string()},
-                          {"scen", inst.scen_file.string()},
-                          {"n", std::to_string(inst.n)},
-                          {"seed", std::to_string(inst.seed)},
-                          {"time_limit", fmt::format("{}", s.time_limit_s)},
-                          {"out", plan_file.string()}});
+    const std::string cmd =
+        expand_command(planner.command, {{"map", inst.map_file.string()},
+                                         {"scen", inst.scen_file.string()},
+                                         {"n", std::to_string(inst.n)},
+                                         {"seed", std::to_string(inst.seed)},
+                                         {"time_limit", fmt::format("{}", s.time_limit_s)},
+                                         {"out", plan_file.string()}});
     c = run_shell(cmd, kill_after, logs / (stem + ".log"));
     r.planning_ms = c.wall_ms;  // a peer's whole run: we cannot see inside it
   }
@@ -125,8 +121,7 @@ RunResult run_planner(const Planner& planner, const BenchInstance& inst, Variant
 
   if (c.status == ChildStatus::kTimedOut) {
     r.status = "timeout";
-    r.message = fmt::format("killed after {:.1f} s (limit {} s)", c.wall_ms / 1000.0,
-                            s.time_limit_s);
+    r.message = fmt::format("killed after {:.1f} s (limit {} s)", c.wall_ms / 1000.0, s.time_limit_s);
   } else if (c.status == ChildStatus::kSignaled) {
     r.status = "crashed";
     r.message = fmt::format("killed by signal {}", c.signal);
@@ -135,8 +130,7 @@ RunResult run_planner(const Planner& planner, const BenchInstance& inst, Variant
     r.message = "could not fork";
   } else if (!std::filesystem::exists(plan_file)) {
     r.status = "no_output";
-    r.message = planner.is_tracs() ? info.message
-                                   : fmt::format("exit code {}, no plan written", c.exit_code);
+    r.message = planner.is_tracs() ? info.message : fmt::format("exit code {}, no plan written", c.exit_code);
   } else {
     judge_plan(r, out, inst, variant, plan_file);
     if (planner.is_tracs() && !info.status.empty() && info.status != "solved") {

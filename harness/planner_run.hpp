@@ -23,8 +23,8 @@ struct Planner {
 
 struct RunSettings {
   std::string protocol;
-  std::filesystem::path out_dir;   // plans/ and logs/ go below it
-  double time_limit_s = 600.0;     // {time_limit}; runs are killed a little after it
+  std::filesystem::path out_dir;  // plans/ and logs/ go below it
+  double time_limit_s = 600.0;    // {time_limit}; runs are killed a little after it
   bool keep_plans = false;
   TracsParams tracs;
   std::map<std::string, std::string> params;  // protocol parameters, copied into every row

@@ -4,8 +4,6 @@
 
 namespace tracs::harness {
 
-Grid preset_grid(const std::string& preset) {
-  return generate_warehouse(warehouse_preset(preset));
-}
+Grid preset_grid(const std::string& preset) { return generate_warehouse(warehouse_preset(preset)); }
 
 }  // namespace tracs::harness

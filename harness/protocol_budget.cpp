@@ -26,18 +26,17 @@ struct Ladder {
 };
 
 std::string budget_summary(const BudgetOptions& o, const std::string& label,
-                           const std::vector<Planner>& planners,
-                           const std::map<std::string, Ladder>& ladders,
+                           const std::vector<Planner>& planners, const std::map<std::string, Ladder>& ladders,
                            const std::vector<RunRecord>& runs) {
   const double budget = o.common.time_limit_s;
   std::string md = summary_preamble(fmt::format("Planning budget: {} warehouse", label), o.common);
-  md += fmt::format("Budget {} s per run. N = {}·2^k, seed {}, variant `{}`; the doubling "
-                    "stops at the first run that is not solved (100% success, valid) within "
-                    "the budget.\n\n",
-                    budget, o.start, o.seed, to_string(o.variant));
+  md += fmt::format(
+      "Budget {} s per run. N = {}·2^k, seed {}, variant `{}`; the doubling "
+      "stops at the first run that is not solved (100% success, valid) within "
+      "the budget.\n\n",
+      budget, o.start, o.seed, to_string(o.variant));
   md += "## Largest fleet solved within the budget (the layout of the paper's Table II)\n\n";
-  md += md_header({"Planner", fmt::format("Largest N ({})", label), "Time at that N (s)",
-                   "Stopped because"});
+  md += md_header({"Planner", fmt::format("Largest N ({})", label), "Time at that N (s)", "Stopped because"});
   for (const auto& p : planners) {
     const auto it = ladders.find(p.name);
     if (it == ladders.end()) continue;
@@ -46,16 +45,17 @@ std::string budget_summary(const BudgetOptions& o, const std::string& label,
                   l.largest ? fmt_num(l.time_at_largest, 2) : "–", l.stop});
   }
   md += "\n## Every run\n\n";
-  md += md_header({"Planner", "N", "Status", "Valid", "SR", "Time (s)", "Graph (s)", "Makespan",
-                   "Flowtime", "Peak RSS (MB)"});
+  md += md_header({"Planner", "N", "Status", "Valid", "SR", "Time (s)", "Graph (s)", "Makespan", "Flowtime",
+                   "Peak RSS (MB)"});
   for (const auto& r : runs) {
-    md += md_row({r.planner, std::to_string(r.n), r.status, r.valid ? "yes" : "no",
-                  fmt_pct(r.success_rate), fmt_num(r.planning_ms / 1000.0, 2),
-                  fmt_num(r.graph_ms / 1000.0, 2), fmt_num(static_cast<double>(r.makespan), 0),
-                  fmt_num(static_cast<double>(r.flowtime), 0), fmt_num(r.peak_rss_mb, 0)});
+    md += md_row({r.planner, std::to_string(r.n), r.status, r.valid ? "yes" : "no", fmt_pct(r.success_rate),
+                  fmt_num(r.planning_ms / 1000.0, 2), fmt_num(r.graph_ms / 1000.0, 2),
+                  fmt_num(static_cast<double>(r.makespan), 0), fmt_num(static_cast<double>(r.flowtime), 0),
+                  fmt_num(r.peak_rss_mb, 0)});
   }
-  md += "\nFigure: `budget.png` (largest N per planner; planning time against N on log–log "
-        "axes with the budget line; success rate against N).\n";
+  md +=
+      "\nFigure: `budget.png` (largest N per planner; planning time against N on log–log "
+      "axes with the budget line; success rate against N).\n";
   return md;
 }
 
@@ -97,10 +97,9 @@ int run_budget(const BudgetOptions& o) {
       const bool ok = within_budget(r, o.common.time_limit_s);
       runs.push_back(r);
       if (!ok) {
-        l.stop = fmt::format("N={}: {}", n,
-                             r.solved ? fmt::format("{:.1f} s over the budget",
-                                                    r.planning_ms / 1000.0)
-                                      : r.status);
+        l.stop = fmt::format(
+            "N={}: {}", n,
+            r.solved ? fmt::format("{:.1f} s over the budget", r.planning_ms / 1000.0) : r.status);
         break;
       }
       l.largest = n;
@@ -112,8 +111,7 @@ int run_budget(const BudgetOptions& o) {
   draw_figure(o.common, "bench_budget.py",
               {session.csv_path().string(), (o.common.out_dir / "budget.png").string(),
                fmt::format("{}", o.common.time_limit_s)});
-  std::cerr << fmt::format("budget: {} runs, results in {}\n", session.done(),
-                           o.common.out_dir.string());
+  std::cerr << fmt::format("budget: {} runs, results in {}\n", session.done(), o.common.out_dir.string());
   return (!o.common.run_tracs || tracs_reached_any) ? 0 : 1;
 }
 

@@ -145,8 +145,7 @@ void write_text(const std::filesystem::path& file, const std::string& text) {
   write_file_atomic(file, [&](std::ostream& out) { out << text; });
 }
 
-void draw_figure(const CommonOptions& o, const std::string& script,
-                 const std::vector<std::string>& args) {
+void draw_figure(const CommonOptions& o, const std::string& script, const std::vector<std::string>& args) {
   if (!o.draw) return;
   o.draw(script, args);
 }

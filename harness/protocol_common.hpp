@@ -26,7 +26,7 @@ struct Aggregate {
   int runs = 0;
   int valid = 0;
   int solved = 0;
-  double success_mean = 0.0;   // invalid and failed runs count as 0
+  double success_mean = 0.0;  // invalid and failed runs count as 0
   double planning_s_median = 0.0;
   double makespan_mean = -1.0;  // over valid runs; -1 when none
   double flowtime_mean = -1.0;
@@ -34,7 +34,7 @@ struct Aggregate {
   double cell_visits_mean = -1.0;
   double contention_mean = -1.0;
   double peak_rss_mb_max = 0.0;
-  double at_goal_mean = -1.0;   // robots ending on their goal, valid or not (-1: no plan)
+  double at_goal_mean = -1.0;  // robots ending on their goal, valid or not (-1: no plan)
   double graph_s_median = 0.0;
 };
 Aggregate aggregate(const std::vector<const RunRecord*>& runs);
@@ -55,7 +55,6 @@ std::string summary_preamble(const std::string& title, const CommonOptions& o);
 void write_text(const std::filesystem::path& file, const std::string& text);
 
 // Draws a figure with scripts/plots/<script>; a warning (not an error) when it cannot.
-void draw_figure(const CommonOptions& o, const std::string& script,
-                 const std::vector<std::string>& args);
+void draw_figure(const CommonOptions& o, const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace tracs::harness

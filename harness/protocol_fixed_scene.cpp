@@ -14,22 +14,21 @@ namespace tracs::harness {
 namespace {
 
 std::string fixed_scene_summary(const FixedSceneOptions& o, const std::string& label,
-                                const std::vector<Planner>& planners,
-                                const std::vector<RunRecord>& runs) {
+                                const std::vector<Planner>& planners, const std::vector<RunRecord>& runs) {
   std::string md = summary_preamble(fmt::format("Fixed scene: {} warehouse", label), o.common);
-  md += fmt::format("Seeds 1..{} per N (random distinct starts and goals, `random_instance`). SR "
-                    "is the mean success rate over seeds (0 for an invalid or failed run), "
-                    "time the median planning time; makespan and flowtime are means over valid "
-                    "runs. Flowtime LB is the sum of BFS distances. *At goal*: mean robots whose path ends on "
-                    "their goal, also for plans the validator rejects (a *partial* plan is "
-                    "collision-free but leaves robots off their goals: SR 0).\n\n",
-                    o.seeds);
+  md += fmt::format(
+      "Seeds 1..{} per N (random distinct starts and goals, `random_instance`). SR "
+      "is the mean success rate over seeds (0 for an invalid or failed run), "
+      "time the median planning time; makespan and flowtime are means over valid "
+      "runs. Flowtime LB is the sum of BFS distances. *At goal*: mean robots whose path ends on "
+      "their goal, also for plans the validator rejects (a *partial* plan is "
+      "collision-free but leaves robots off their goals: SR 0).\n\n",
+      o.seeds);
   for (Variant v : o.variants) {
     const std::string vs(to_string(v));
     md += fmt::format("## Variant `{}`\n\n", vs);
-    md += md_header({"Planner", "N", "Runs", "Valid", "SR", "At goal", "Time (s)", "Graph (s)",
-                     "Makespan", "Flowtime", "Flowtime LB", "Cell visits", "Contention",
-                     "Peak RSS (MB)"});
+    md += md_header({"Planner", "N", "Runs", "Valid", "SR", "At goal", "Time (s)", "Graph (s)", "Makespan",
+                     "Flowtime", "Flowtime LB", "Cell visits", "Contention", "Peak RSS (MB)"});
     for (const auto& p : planners) {
       for (std::size_t n : o.ns) {
         const auto g = select(runs, [&](const RunRecord& r) {
@@ -38,9 +37,8 @@ std::string fixed_scene_summary(const FixedSceneOptions& o, const std::string& l
         if (g.empty()) continue;
         const Aggregate a = aggregate(g);
         md += md_row({p.name, std::to_string(n), std::to_string(a.runs), std::to_string(a.valid),
-                      fmt_pct(a.success_mean), fmt_num(a.at_goal_mean, 1),
-                      fmt_num(a.planning_s_median, 2), fmt_num(a.graph_s_median, 2),
-                      fmt_num(a.makespan_mean, 1), fmt_num(a.flowtime_mean, 0),
+                      fmt_pct(a.success_mean), fmt_num(a.at_goal_mean, 1), fmt_num(a.planning_s_median, 2),
+                      fmt_num(a.graph_s_median, 2), fmt_num(a.makespan_mean, 1), fmt_num(a.flowtime_mean, 0),
                       fmt_num(a.lower_bound_mean, 0), fmt_num(a.cell_visits_mean, 0),
                       fmt_num(a.contention_mean, 0), fmt_num(a.peak_rss_mb_max, 0)});
       }
@@ -59,8 +57,9 @@ std::string fixed_scene_summary(const FixedSceneOptions& o, const std::string& l
     }
     md += "\n";
   }
-  md += "Figure: `fixed_scene.png` (success rate, planning time (log scale), makespan and "
-        "flowtime against N).\n";
+  md +=
+      "Figure: `fixed_scene.png` (success rate, planning time (log scale), makespan and "
+      "flowtime against N).\n";
   return md;
 }
 
@@ -78,15 +77,14 @@ int run_fixed_scene(const FixedSceneOptions& o) {
   }
   RunSession session(o.common.out_dir, {"preset", "seeds"},
                      o.ns.size() * static_cast<std::size_t>(o.seeds) * per_instance);
-  const auto settings = run_settings(
-      o.common, "fixed-scene", {{"preset", label}, {"seeds", std::to_string(o.seeds)}});
+  const auto settings =
+      run_settings(o.common, "fixed-scene", {{"preset", label}, {"seeds", std::to_string(o.seeds)}});
   std::vector<RunRecord> runs;
   bool tracs_ok = true;
   for (std::size_t n : o.ns) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
-      const BenchInstance inst = seeded_instance(grid, label, map_file, n,
-                                                 static_cast<std::uint64_t>(seed),
-                                                 o.common.out_dir);
+      const BenchInstance inst =
+          seeded_instance(grid, label, map_file, n, static_cast<std::uint64_t>(seed), o.common.out_dir);
       for (Variant v : o.variants) {
         for (const auto& p : planners) {
           // Peers plan the standard variant only (SPEC §1).

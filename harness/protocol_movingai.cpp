@@ -14,14 +14,14 @@ namespace tracs::harness {
 namespace {
 
 std::string movingai_summary(const MovingaiOptions& o, const std::string& label,
-                             const std::vector<Planner>& planners,
-                             const std::vector<RunRecord>& runs) {
+                             const std::vector<Planner>& planners, const std::vector<RunRecord>& runs) {
   std::string md = summary_preamble(fmt::format("MovingAI: {}", label), o.common);
-  md += fmt::format("{} scen file(s), the first N rows of each, variant `stay`. *Solved* counts "
-                    "scens where the plan was valid with every robot at its goal.\n\n",
-                    o.scens.size());
-  md += md_header({"Planner", "N", "Solved", "SR", "Time (s)", "Makespan", "Flowtime",
-                   "Flowtime LB", "Peak RSS (MB)"});
+  md += fmt::format(
+      "{} scen file(s), the first N rows of each, variant `stay`. *Solved* counts "
+      "scens where the plan was valid with every robot at its goal.\n\n",
+      o.scens.size());
+  md += md_header(
+      {"Planner", "N", "Solved", "SR", "Time (s)", "Makespan", "Flowtime", "Flowtime LB", "Peak RSS (MB)"});
   for (const auto& p : planners) {
     for (std::size_t n : o.ns) {
       const auto g = select(runs, [&](const RunRecord& r) {
@@ -29,10 +29,10 @@ std::string movingai_summary(const MovingaiOptions& o, const std::string& label,
       });
       if (g.empty()) continue;
       const Aggregate a = aggregate(g);
-      md += md_row({p.name, std::to_string(n), fmt::format("{}/{}", a.solved, a.runs),
-                    fmt_pct(a.success_mean), fmt_num(a.planning_s_median, 2),
-                    fmt_num(a.makespan_mean, 1), fmt_num(a.flowtime_mean, 0),
-                    fmt_num(a.lower_bound_mean, 0), fmt_num(a.peak_rss_mb_max, 0)});
+      md +=
+          md_row({p.name, std::to_string(n), fmt::format("{}/{}", a.solved, a.runs), fmt_pct(a.success_mean),
+                  fmt_num(a.planning_s_median, 2), fmt_num(a.makespan_mean, 1), fmt_num(a.flowtime_mean, 0),
+                  fmt_num(a.lower_bound_mean, 0), fmt_num(a.peak_rss_mb_max, 0)});
     }
   }
   md += "\nFigure: `movingai.png` (solved scens and median planning time against N).\n";
@@ -61,8 +61,7 @@ int run_movingai(const MovingaiOptions& o) {
   write_text(o.common.out_dir / "summary.md", movingai_summary(o, label, planners, runs));
   draw_figure(o.common, "bench_movingai.py",
               {session.csv_path().string(), (o.common.out_dir / "movingai.png").string()});
-  std::cerr << fmt::format("movingai: {} runs, results in {}\n", session.done(),
-                           o.common.out_dir.string());
+  std::cerr << fmt::format("movingai: {} runs, results in {}\n", session.done(), o.common.out_dir.string());
   return tracs_ok ? 0 : 1;
 }
 

@@ -38,8 +38,7 @@ void write_cells(const std::filesystem::path& file, const Grid& grid,
 
 std::string traffic_summary(const TrafficOptions& o, const std::string& label,
                             const std::vector<RunRecord>& runs) {
-  std::string md = summary_preamble(fmt::format("Traffic: {} warehouse, N = {}", label, o.n),
-                                    o.common);
+  std::string md = summary_preamble(fmt::format("Traffic: {} warehouse, N = {}", label, o.n), o.common);
   md += fmt::format(
       "Seed {}, variant `{}`. *Cell visits*: cells entered, summed over robots (the paper's "
       "occupancy total). *Contention events*: (robot, step) pairs where a robot waited although "
@@ -47,19 +46,19 @@ std::string traffic_summary(const TrafficOptions& o, const std::string& label,
       "way for every planner. *Scheduler holds*: TRACS's own count of robots its scheduler held "
       "(SPEC §2), when the planner reports one. Per-cell counts are in `traffic_cells.csv`.\n\n",
       o.seed, to_string(o.variant));
-  md += md_header({"Planner", "Status", "Valid", "SR", "At goal", "Time (s)", "Makespan",
-                   "Flowtime", "Cell visits", "Contention events", "Scheduler holds"});
+  md += md_header({"Planner", "Status", "Valid", "SR", "At goal", "Time (s)", "Makespan", "Flowtime",
+                   "Cell visits", "Contention events", "Scheduler holds"});
   for (const auto& r : runs) {
     md += md_row({r.planner, r.status, r.valid ? "yes" : "no", fmt_pct(r.success_rate),
-                  fmt::format("{}/{}", r.robots_at_goal, r.n),
-                  fmt_num(r.planning_ms / 1000.0, 2), fmt_num(static_cast<double>(r.makespan), 0),
-                  fmt_num(static_cast<double>(r.flowtime), 0),
+                  fmt::format("{}/{}", r.robots_at_goal, r.n), fmt_num(r.planning_ms / 1000.0, 2),
+                  fmt_num(static_cast<double>(r.makespan), 0), fmt_num(static_cast<double>(r.flowtime), 0),
                   fmt_num(static_cast<double>(r.cell_visits), 0),
                   fmt_num(static_cast<double>(r.contention_events), 0),
                   fmt_num(static_cast<double>(r.planner_contention_events), 0)});
   }
-  md += "\nFigure: `traffic.png` (per planner: occupancy = cell visits per cell, and contention "
-        "events per cell).\n";
+  md +=
+      "\nFigure: `traffic.png` (per planner: occupancy = cell visits per cell, and contention "
+      "events per cell).\n";
   return md;
 }
 
@@ -95,8 +94,7 @@ int run_traffic(const TrafficOptions& o) {
   draw_figure(o.common, "bench_traffic.py",
               {map_file.string(), cells_csv.string(), session.csv_path().string(),
                (o.common.out_dir / "traffic.png").string()});
-  std::cerr << fmt::format("traffic: {} runs, results in {}\n", session.done(),
-                           o.common.out_dir.string());
+  std::cerr << fmt::format("traffic: {} runs, results in {}\n", session.done(), o.common.out_dir.string());
   return tracs_ok ? 0 : 1;
 }
 

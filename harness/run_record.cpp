@@ -5,14 +5,31 @@
 namespace tracs::harness {
 
 const std::vector<std::string>& record_columns() {
-  static const std::vector<std::string> cols = {
-      "protocol",    "planner",     "map",          "scen",
-      "n",           "seed",        "variant",      "status",
-      "solved",      "valid",       "violations",   "success_rate", "robots_at_goal",
-      "planning_ms", "graph_ms",    "wall_ms",      "makespan",
-      "flowtime",    "lower_bound", "cell_visits",  "contention_events",
-      "planner_contention_events",  "peak_rss_mb",  "time_limit_s",
-      "message"};
+  static const std::vector<std::string> cols = {"protocol",
+                                                "planner",
+                                                "map",
+                                                "scen",
+                                                "n",
+                                                "seed",
+                                                "variant",
+                                                "status",
+                                                "solved",
+                                                "valid",
+                                                "violations",
+                                                "success_rate",
+                                                "robots_at_goal",
+                                                "planning_ms",
+                                                "graph_ms",
+                                                "wall_ms",
+                                                "makespan",
+                                                "flowtime",
+                                                "lower_bound",
+                                                "cell_visits",
+                                                "contention_events",
+                                                "planner_contention_events",
+                                                "peak_rss_mb",
+                                                "time_limit_s",
+                                                "message"};
   return cols;
 }
 

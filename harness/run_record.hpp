@@ -23,11 +23,11 @@ struct RunRecord {
   bool solved = false;  // valid and every robot at its goal
   bool valid = false;   // the validator accepted the plan
   std::int64_t violations = 0;
-  double success_rate = 0.0;  // 0 whenever !valid
+  double success_rate = 0.0;         // 0 whenever !valid
   std::int64_t robots_at_goal = -1;  // robots whose path ends on their goal, valid or not
-  double planning_ms = 0.0;   // TRACS: solve() time; peers: wall time of the command
-  double graph_ms = 0.0;      // TRACS only: routing-graph construction
-  double wall_ms = 0.0;       // fork to reap, for everyone
+  double planning_ms = 0.0;          // TRACS: solve() time; peers: wall time of the command
+  double graph_ms = 0.0;             // TRACS only: routing-graph construction
+  double wall_ms = 0.0;              // fork to reap, for everyone
   std::int64_t makespan = -1;
   std::int64_t flowtime = -1;
   std::int64_t lower_bound = -1;

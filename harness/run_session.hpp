@@ -22,8 +22,7 @@ class RunSession {
   // (budget searches stop early); it grows when more runs happen.
   // finish, when given, completes the record (protocol-specific columns) before it is written.
   RunResult run(const Planner& planner, const BenchInstance& inst, Variant variant,
-                const RunSettings& settings,
-                const std::function<void(RunRecord&)>& finish = {});
+                const RunSettings& settings, const std::function<void(RunRecord&)>& finish = {});
 
   std::size_t done() const { return done_; }
   const std::filesystem::path& csv_path() const { return csv_path_; }

@@ -126,17 +126,17 @@ std::string seed_list(const std::vector<std::uint64_t>& seeds) {
 void write_summary(const StressOptions& o, const StressSummary& s, double seconds) {
   std::string md = "# Stress runs\n\n";
   md += fmt::format("Command: `{}`\n\n", o.command_line.empty() ? "(library call)" : o.command_line);
-  md += fmt::format("{} runs, seeds {}..{}, per-run time limit {} s, N up to {:.0f}% of the free "
-                    "cells; {:.0f} s in total.\n\n",
-                    s.runs, o.seed, o.seed + o.count - 1, o.time_limit_s, o.max_density * 100,
-                    seconds);
+  md += fmt::format(
+      "{} runs, seeds {}..{}, per-run time limit {} s, N up to {:.0f}% of the free "
+      "cells; {:.0f} s in total.\n\n",
+      s.runs, o.seed, o.seed + o.count - 1, o.time_limit_s, o.max_density * 100, seconds);
   md += "| solved | unsolved | invalid | crashed | hung | error |\n|---:|---:|---:|---:|---:|---:|\n";
-  md += fmt::format("| {} | {} | {} | {} | {} | {} |\n\n", s.solved, s.unsolved, s.invalid,
-                    s.crashed, s.hung, s.errors);
+  md += fmt::format("| {} | {} | {} | {} | {} | {} |\n\n", s.solved, s.unsolved, s.invalid, s.crashed, s.hung,
+                    s.errors);
   md += "Unsolved seeds (repeat one with `tracs bench stress --count 1 --seed SEED --out DIR`): " +
         seed_list(s.unsolved_seeds) + "\n\n";
-  md += "Failed seeds (invalid, crashed, hung; map and scen in failures/): " +
-        seed_list(s.failed_seeds) + "\n";
+  md +=
+      "Failed seeds (invalid, crashed, hung; map and scen in failures/): " + seed_list(s.failed_seeds) + "\n";
   write_text(o.out_dir / "summary.md", md);
 }
 
@@ -168,15 +168,14 @@ StressCase stress_case(std::uint64_t seed, double max_density) {
 
 StressSummary run_stress(const StressOptions& o) {
   std::filesystem::create_directories(o.out_dir / "plans");
-  CsvWriter csv(o.out_dir / "stress.csv",
-                {"seed", "width", "height", "free_cells", "n", "variant", "rho", "headway", "k",
-                 "outcome", "planner_status", "robots_at_goal", "makespan", "flowtime", "wall_ms",
-                 "peak_rss_mb", "message"});
+  CsvWriter csv(o.out_dir / "stress.csv", {"seed", "width", "height", "free_cells", "n", "variant", "rho",
+                                           "headway", "k", "outcome", "planner_status", "robots_at_goal",
+                                           "makespan", "flowtime", "wall_ms", "peak_rss_mb", "message"});
   StressSummary sum;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  const auto kill_after = std::chrono::milliseconds(
-      static_cast<std::int64_t>(kill_after_s(o.time_limit_s) * 1000.0));
+  const auto kill_after =
+      std::chrono::milliseconds(static_cast<std::int64_t>(kill_after_s(o.time_limit_s) * 1000.0));
   for (std::size_t i = 0; i < o.count; ++i) {
     const std::uint64_t seed = o.seed + i;
     const StressCase c = stress_case(seed, o.max_density);
@@ -200,7 +199,7 @@ StressSummary run_stress(const StressOptions& o) {
       ++sum.unsolved;
       sum.unsolved_seeds.push_back(seed);
     } else {
-      (r.outcome == "invalid" ? sum.invalid
+      (r.outcome == "invalid"   ? sum.invalid
        : r.outcome == "crashed" ? sum.crashed
        : r.outcome == "hung"    ? sum.hung
                                 : sum.errors)++;
@@ -210,18 +209,17 @@ StressSummary run_stress(const StressOptions& o) {
     const bool failed = r.outcome != "solved" && r.outcome != "unsolved";
     if (!failed) std::filesystem::remove(plan_file, ec);  // failures keep their plan
     csv.append({std::to_string(seed), std::to_string(grid.width()), std::to_string(grid.height()),
-                std::to_string(grid.free_count()), std::to_string(c.n),
-                std::string(to_string(v)), fmt::format("{:.3f}", c.options.rho),
-                std::to_string(c.options.headway), std::to_string(c.options.router.k),
-                r.outcome, r.planner_status, std::to_string(r.robots_at_goal),
-                std::to_string(r.makespan), std::to_string(r.flowtime),
+                std::to_string(grid.free_count()), std::to_string(c.n), std::string(to_string(v)),
+                fmt::format("{:.3f}", c.options.rho), std::to_string(c.options.headway),
+                std::to_string(c.options.router.k), r.outcome, r.planner_status,
+                std::to_string(r.robots_at_goal), std::to_string(r.makespan), std::to_string(r.flowtime),
                 fmt::format("{:.1f}", child.wall_ms), fmt::format("{:.1f}", child.peak_rss_mb),
                 r.message.substr(0, 300)});
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && (now - last > std::chrono::seconds(2) || i + 1 == o.count)) {
       last = now;
-      std::cerr << fmt::format("\rstress {}/{}: solved {} unsolved {} failed {}", i + 1, o.count,
-                               sum.solved, sum.unsolved, sum.failed_seeds.size())
+      std::cerr << fmt::format("\rstress {}/{}: solved {} unsolved {} failed {}", i + 1, o.count, sum.solved,
+                               sum.unsolved, sum.failed_seeds.size())
                 << (i + 1 == o.count ? "\n" : "") << std::flush;
     }
   }

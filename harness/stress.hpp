@@ -20,7 +20,7 @@ namespace tracs::harness {
 struct StressCase {
   std::uint64_t seed = 0;
   WarehouseLayout layout;
-  std::size_t n = 0;  // 1 .. max_density x free cells
+  std::size_t n = 0;    // 1 .. max_density x free cells
   PlanOptions options;  // variant, rho, headway, k drawn at random
 };
 // Layout: shelves 2-12 x 1-3, aisles and cross aisles 1-3, 1-8 x 1-6 blocks, border 0-2,
@@ -28,13 +28,13 @@ struct StressCase {
 StressCase stress_case(std::uint64_t seed, double max_density = 0.3);
 
 struct StressOptions {
-  std::filesystem::path out_dir;     // stress.csv, summary.md, failures/
+  std::filesystem::path out_dir;  // stress.csv, summary.md, failures/
   std::size_t count = 10000;
-  std::uint64_t seed = 1;            // run i uses seed + i
-  double time_limit_s = 10.0;        // per run; the child is killed at kill_after_s(limit)
+  std::uint64_t seed = 1;      // run i uses seed + i
+  double time_limit_s = 10.0;  // per run; the child is killed at kill_after_s(limit)
   double max_density = 0.3;
-  bool progress = true;              // a progress line on stderr
-  std::string command_line;          // recorded in summary.md
+  bool progress = true;      // a progress line on stderr
+  std::string command_line;  // recorded in summary.md
 };
 
 // outcome per run: solved | unsolved (collision-free, some robots off their goals, or the

@@ -11,8 +11,7 @@ namespace tracs::harness {
 namespace {
 
 // Flattens {"router":{"k":4}} to {"tracs.router.k": "4"}.
-void flatten(const nlohmann::json& j, const std::string& prefix,
-             std::map<std::string, std::string>& out) {
+void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) flatten(it.value(), prefix + "." + it.key(), out);
   } else {

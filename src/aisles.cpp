@@ -28,8 +28,8 @@ std::vector<std::uint8_t> run_lengths(const Grid& grid, bool along_rows) {
   return len;
 }
 
-Aisle make_aisle(const Grid& grid, const Lane& lane, std::int32_t id, int from, int to,
-                 int lane_index, int lanes, const std::vector<std::uint8_t>& mask) {
+Aisle make_aisle(const Grid& grid, const Lane& lane, std::int32_t id, int from, int to, int lane_index,
+                 int lanes, const std::vector<std::uint8_t>& mask) {
   Aisle a;
   a.horizontal = lane.horizontal;
   a.direction = lane.direction;
@@ -51,8 +51,8 @@ Aisle make_aisle(const Grid& grid, const Lane& lane, std::int32_t id, int from, 
 
 }  // namespace
 
-std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes,
-                               const std::vector<std::uint8_t>& mask, const GraphOptions& options) {
+std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes, const std::vector<std::uint8_t>& mask,
+                               const GraphOptions& options) {
   // Free cells across a lane: columns for horizontal lanes, rows for vertical ones.
   const std::vector<std::uint8_t> across_h = run_lengths(grid, false);
   const std::vector<std::uint8_t> across_v = run_lengths(grid, true);
@@ -84,8 +84,8 @@ std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes,
         const Move back = lane.horizontal ? kNorth : kWest;
         int lane_index = 0;
         for (Cell b = grid.step(c, back); b != kNoCell; b = grid.step(b, back)) ++lane_index;
-        out.push_back(make_aisle(grid, lane, static_cast<std::int32_t>(id), from, to, lane_index,
-                                 across[c], mask));
+        out.push_back(
+            make_aisle(grid, lane, static_cast<std::int32_t>(id), from, to, lane_index, across[c], mask));
       }
       i = to + 1;
     }

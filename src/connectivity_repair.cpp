@@ -21,8 +21,7 @@ class Repair {
  public:
   Repair(const Grid& grid, LaneMap& lanes, std::vector<std::uint8_t>& two_way,
          std::vector<std::uint8_t>& mask, std::int32_t free_components, const Termination* stop)
-      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components),
-        stop_(stop) {
+      : grid_(grid), lanes_(lanes), two_way_(two_way), mask_(mask), regions_(free_components), stop_(stop) {
     // Members of each corner group, grouped by representative (CSR).
     const std::size_t n = lanes_.lanes.size();
     group_begin_.assign(n + 1, 0);
@@ -57,8 +56,7 @@ class Repair {
 
   // Per deficient component (a source or a sink of the condensation of a region holding
   // several components), up to `per_scc` links across its boundary, smallest components first.
-  std::vector<Link> boundary_links(const StrongComponents& scc, std::size_t per_scc,
-                                   bool sinks_only) const;
+  std::vector<Link> boundary_links(const StrongComponents& scc, std::size_t per_scc, bool sinks_only) const;
 
   // The lane piece holding a link, as lane indices [first, last]: it extends to the nearest
   // crossing cells (cells with a perpendicular lane) or the lane's ends.
@@ -232,8 +230,7 @@ StrongComponents Repair::add_two_way(StrongComponents scc, int rounds, GraphRepo
   return scc;
 }
 
-std::vector<Link> Repair::against_links(const std::vector<std::uint8_t>& root,
-                                        bool forward) const {
+std::vector<Link> Repair::against_links(const std::vector<std::uint8_t>& root, bool forward) const {
   const std::size_t n = grid_.size();
   std::vector<std::int32_t> dist(n, -1);
   std::vector<std::uint8_t> via(n, 0);  // move from the BFS parent (forward sense)
@@ -267,7 +264,8 @@ std::vector<Link> Repair::against_links(const std::vector<std::uint8_t>& root,
   }
   std::vector<Link> out;
   for (Cell v = 0; v < static_cast<Cell>(n); ++v) {
-    if (cost[v]) out.push_back({grid_.step(v, opposite(static_cast<Move>(via[v]))), static_cast<Move>(via[v])});
+    if (cost[v])
+      out.push_back({grid_.step(v, opposite(static_cast<Move>(via[v]))), static_cast<Move>(via[v])});
   }
   return out;
 }
@@ -303,11 +301,10 @@ StrongComponents Repair::connect_from_roots(StrongComponents scc, GraphReport& r
 
 }  // namespace
 
-StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes,
-                                     std::vector<std::uint8_t>& two_way,
+StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes, std::vector<std::uint8_t>& two_way,
                                      std::vector<std::uint8_t>& mask, std::int32_t regions,
-                                     StrongComponents scc, const GraphOptions& options,
-                                     GraphReport& report, const Termination* stop) {
+                                     StrongComponents scc, const GraphOptions& options, GraphReport& report,
+                                     const Termination* stop) {
   return Repair(grid, lanes, two_way, mask, regions, stop).run(std::move(scc), options, report);
 }
 

@@ -21,10 +21,9 @@ namespace tracs::detail {
 // `two_way` (per cell, moves that must stay two-way) grows with the repairs. Updates the
 // repair counters of `report` and returns the final components. With `stop`, it gives up
 // (returning components that may still be several) once the deadline has passed.
-StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes,
-                                     std::vector<std::uint8_t>& two_way,
+StrongComponents repair_connectivity(const Grid& grid, LaneMap& lanes, std::vector<std::uint8_t>& two_way,
                                      std::vector<std::uint8_t>& mask, std::int32_t regions,
-                                     StrongComponents scc, const GraphOptions& options,
-                                     GraphReport& report, const Termination* stop = nullptr);
+                                     StrongComponents scc, const GraphOptions& options, GraphReport& report,
+                                     const Termination* stop = nullptr);
 
 }  // namespace tracs::detail

@@ -15,8 +15,7 @@ namespace tracs {
 
 namespace sched {
 
-State::State(const RoutingGraph& g, const SchedulerOptions& o)
-    : graph(g), grid(g.grid()), opt(o), search(g) {
+State::State(const RoutingGraph& g, const SchedulerOptions& o) : graph(g), grid(g.grid()), opt(o), search(g) {
   const std::size_t cells = grid.size();
   occ.assign(cells, kNone);
   claim.assign(cells, kNone);
@@ -147,8 +146,8 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       out.status = PlanStatus::kNoRoute;
       const Point a = s.grid.point(r.cell);
       const Point b = s.grid.point(r.goal);
-      out.message = fmt::format("robot {}: no route from ({},{}) to ({},{}) along the allowed moves",
-                                i, a.x, a.y, b.x, b.y);
+      out.message = fmt::format("robot {}: no route from ({},{}) to ({},{}) along the allowed moves", i, a.x,
+                                a.y, b.x, b.y);
       return out;
     }
     r.path.reserve(r.route.size() + r.route.size() / 2 + 8);
@@ -177,8 +176,8 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
     if (s.finished == n) break;
     if (auto why = stop.check(s.t)) {
       out.status = *why;
-      out.message = fmt::format("{} at step {} with {} of {} robots unfinished: {}", to_string(*why),
-                                s.t, n - s.finished, n, describe_unfinished(s, 8));
+      out.message = fmt::format("{} at step {} with {} of {} robots unfinished: {}", to_string(*why), s.t,
+                                n - s.finished, n, describe_unfinished(s, 8));
       break;
     }
     if (auto why = watchdog.check(s)) {

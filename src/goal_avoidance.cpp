@@ -38,8 +38,8 @@ std::int64_t count_late(const std::vector<std::vector<Cell>>& routes, const Inst
 }  // namespace
 
 GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& inst,
-                                   std::vector<std::vector<Cell>>& routes,
-                                   const GoalAvoidOptions& options, const Termination* stop) {
+                                   std::vector<std::vector<Cell>>& routes, const GoalAvoidOptions& options,
+                                   const Termination* stop) {
   GoalAvoidReport report;
   std::vector<std::int32_t> park_time(graph.grid().size(), kNever);
   for (std::size_t i = 0; i < inst.size(); ++i) {
@@ -75,8 +75,8 @@ GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& in
         if (std::equal(tail.begin(), tail.end(), route.begin() + a, route.end())) continue;
         route.resize(a);
         route.insert(route.end(), tail.begin(), tail.end());
-        park_time[inst.goals[i]] = std::max<std::int32_t>(
-            0, static_cast<std::int32_t>(route.size()) - 1 - options.slack);
+        park_time[inst.goals[i]] =
+            std::max<std::int32_t>(0, static_cast<std::int32_t>(route.size()) - 1 - options.slack);
         ++report.rerouted;
         changed = true;
         from = static_cast<std::size_t>(a) + 1;

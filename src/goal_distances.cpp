@@ -31,7 +31,9 @@ MoveTable::MoveTable(const RoutingGraph& graph) {
 }
 
 GoalDistances::GoalDistances(const MoveTable& moves, std::vector<std::int32_t> goals, int goal_penalty)
-    : moves_(&moves), goals_(std::move(goals)), goal_penalty_(std::max(0, goal_penalty)),
+    : moves_(&moves),
+      goals_(std::move(goals)),
+      goal_penalty_(std::max(0, goal_penalty)),
       tables_(goals_.size()) {
   if (goal_penalty_ == 0) return;
   is_goal_.assign(static_cast<std::size_t>(moves.size()), 0);
@@ -59,7 +61,8 @@ std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
     if (t.settled[u] || d != t.dist[u]) continue;
     t.settled[u] = 1;
     // The move p -> u costs 1, more when u is another robot's goal.
-    const std::uint32_t w = 1 + (is_goal_[u] && u != goals_[i] ? static_cast<std::uint32_t>(goal_penalty_) : 0);
+    const std::uint32_t w =
+        1 + (is_goal_[u] && u != goals_[i] ? static_cast<std::uint32_t>(goal_penalty_) : 0);
     for (std::int32_t p : moves_->in(u)) {
       if (t.settled[p] || t.dist[p] <= d + w || walled(p)) continue;
       t.dist[p] = d + w;

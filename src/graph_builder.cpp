@@ -43,8 +43,7 @@ void fill_report(const Grid& grid, const BuiltGraph& built, GraphReport& r) {
     // Two-way links between cells that are both outside segments (counted once, east/south).
     for (Move m : {kEast, kSouth}) {
       const Cell n = grid.step(c, m);
-      if (n != kNoCell && g.allows(c, n) && g.allows(n, c) && !g.is_two_way(c) &&
-          !g.is_two_way(n)) {
+      if (n != kNoCell && g.allows(c, n) && g.allows(n, c) && !g.is_two_way(c) && !g.is_two_way(n)) {
         ++r.bare_two_way_links;
       }
     }
@@ -57,8 +56,7 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options) {
   return build_routing_graph(grid, options, nullptr);
 }
 
-BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
-                               const Termination* stop) {
+BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options, const Termination* stop) {
   const auto t0 = std::chrono::steady_clock::now();
   BuiltGraph built;
   GraphReport& report = built.report;
@@ -87,8 +85,8 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
   if (interrupted()) return built;
   if (options.repair && scc.count > regions) {
     const std::vector<std::uint8_t> before = mask;
-    scc = detail::repair_connectivity(grid, lanes, two_way, mask, regions, std::move(scc), options,
-                                      report, stop);
+    scc = detail::repair_connectivity(grid, lanes, two_way, mask, regions, std::move(scc), options, report,
+                                      stop);
     if (interrupted()) return built;
     for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
       if (mask[c] != before[c]) report.repaired_cells.push_back(c);
@@ -105,8 +103,7 @@ BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
   built.h_lane_of = std::move(lanes.h_lane);
   built.v_lane_of = std::move(lanes.v_lane);
   fill_report(grid, built, report);
-  report.build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  report.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return built;
 }
 

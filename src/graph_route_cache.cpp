@@ -18,8 +18,8 @@ int manhattan(const Grid& grid, Cell a, Cell b) {
 
 }  // namespace
 
-GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to,
-                       GraphSearchScratch& s, std::uint64_t& expansions) {
+GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to, GraphSearchScratch& s,
+                       std::uint64_t& expansions) {
   const std::size_t n = graph.junctions().size();
   if (s.stamp.size() != n) {
     s.g.assign(n, 0);
@@ -71,10 +71,10 @@ GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to,
   return out;
 }
 
-GraphRoute GraphRouteCache::get(Cell from, Cell to, GraphSearchScratch& scratch,
-                                std::uint64_t& expansions, bool& hit) {
-  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-                            static_cast<std::uint32_t>(to);
+GraphRoute GraphRouteCache::get(Cell from, Cell to, GraphSearchScratch& scratch, std::uint64_t& expansions,
+                                bool& hit) {
+  const std::uint64_t key =
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) | static_cast<std::uint32_t>(to);
   Shard& shard = shards_[std::hash<std::uint64_t>{}(key * 0x9E3779B97F4A7C15ULL >> 7) % kShards];
   {
     std::lock_guard<std::mutex> lock(shard.mutex);

@@ -13,8 +13,8 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> free_mask)
       free_.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
     throw std::invalid_argument("Grid: mask size does not match width x height");
   }
-  free_count_ = static_cast<std::size_t>(std::count_if(free_.begin(), free_.end(),
-                                                       [](std::uint8_t v) { return v != 0; }));
+  free_count_ = static_cast<std::size_t>(
+      std::count_if(free_.begin(), free_.end(), [](std::uint8_t v) { return v != 0; }));
 }
 
 Cell Grid::step(Cell c, Move m) const {
@@ -22,10 +22,18 @@ Cell Grid::step(Cell c, Move m) const {
   const int y = c / width_;
   Cell n = kNoCell;
   switch (m) {
-    case kEast: n = x + 1 < width_ ? c + 1 : kNoCell; break;
-    case kWest: n = x > 0 ? c - 1 : kNoCell; break;
-    case kSouth: n = y + 1 < height_ ? c + width_ : kNoCell; break;
-    case kNorth: n = y > 0 ? c - width_ : kNoCell; break;
+    case kEast:
+      n = x + 1 < width_ ? c + 1 : kNoCell;
+      break;
+    case kWest:
+      n = x > 0 ? c - 1 : kNoCell;
+      break;
+    case kSouth:
+      n = y + 1 < height_ ? c + width_ : kNoCell;
+      break;
+    case kNorth:
+      n = y > 0 ? c - width_ : kNoCell;
+      break;
   }
   return (n != kNoCell && free_[n]) ? n : kNoCell;
 }

@@ -25,8 +25,7 @@ std::vector<std::int32_t> bfs_distances(const Grid& grid, Cell source) {
   return dist;
 }
 
-GridDistance::GridDistance(const Grid& grid)
-    : grid_(&grid), g_(grid.size(), 0), seen_(grid.size(), 0) {}
+GridDistance::GridDistance(const Grid& grid) : grid_(&grid), g_(grid.size(), 0), seen_(grid.size(), 0) {}
 
 std::int32_t GridDistance::operator()(Cell a, Cell b) {
   const Grid& grid = *grid_;
@@ -43,9 +42,7 @@ std::int32_t GridDistance::operator()(Cell a, Cell b) {
   };
   // Lowest f first; on ties the larger g (the search runs straight at the goal instead of
   // filling the whole rectangle of equally short paths). Lazy deletion of stale entries.
-  auto later = [](const Entry& x, const Entry& y) {
-    return x.f != y.f ? x.f > y.f : x.g < y.g;
-  };
+  auto later = [](const Entry& x, const Entry& y) { return x.f != y.f ? x.f > y.f : x.g < y.g; };
   heap_.clear();
   auto push = [&](Cell c, std::int32_t g) {
     heap_.push_back({g + h(c), g, c});

@@ -67,15 +67,13 @@ HybridRouter::HybridRouter(const RoutingGraph& graph, RouterOptions options)
       }
     }
   }
-  prepare_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                    .count();
+  prepare_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 HybridRouter::~HybridRouter() = default;
 
 // The graph leg between junction indices `from` and `to`, read off the table's next hops.
-void HybridRouter::append_table_route(std::int32_t from, std::int32_t to,
-                                      std::vector<Cell>& out) const {
+void HybridRouter::append_table_route(std::int32_t from, std::int32_t to, std::vector<Cell>& out) const {
   std::int32_t at = from;
   // A shortest route visits each junction at most once: the bound only guards corruption.
   for (std::size_t guard = 0; at != to && guard <= table_->junction_count(); ++guard) {
@@ -86,8 +84,7 @@ void HybridRouter::append_table_route(std::int32_t from, std::int32_t to,
   }
 }
 
-std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
-                                           RouterStats& st) const {
+std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal, RouterStats& st) const {
   const Grid& grid = graph_.grid();
   if (!grid.is_free(start) || !grid.is_free(goal)) return {};
   if (start == goal) return {start};
@@ -114,12 +111,15 @@ std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
     }
   } else {
     // Cheapest lower bound first, so most pairs are pruned before any graph search.
-    struct Pair { int bound; std::size_t i, j; };
+    struct Pair {
+      int bound;
+      std::size_t i, j;
+    };
     std::vector<Pair> pairs;
     for (std::size_t i = 0; i < ins.size(); ++i) {
       for (std::size_t j = 0; j < outs.size(); ++j) {
-        pairs.push_back({ins[i].dist + manhattan(grid, ins[i].junction, outs[j].junction) +
-                             outs[j].dist, i, j});
+        pairs.push_back(
+            {ins[i].dist + manhattan(grid, ins[i].junction, outs[j].junction) + outs[j].dist, i, j});
       }
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
@@ -128,8 +128,7 @@ std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
     for (const Pair& p : pairs) {
       if (p.bound >= best) break;
       bool hit = false;
-      GraphRoute r = cache_->get(ins[p.i].junction, outs[p.j].junction, ws.graph,
-                                 st.expansions, hit);
+      GraphRoute r = cache_->get(ins[p.i].junction, outs[p.j].junction, ws.graph, st.expansions, hit);
       ++(hit ? st.cache_hits : st.cache_misses);
       if (r.cost < 0 || ins[p.i].dist + r.cost + outs[p.j].dist >= best) continue;
       best = ins[p.i].dist + r.cost + outs[p.j].dist;
@@ -147,8 +146,8 @@ std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
   }
   ws.entry.append_leg(best_in->junction, false, route);
   if (table_) {
-    append_table_route(graph_.junction_index(best_in->junction),
-                       graph_.junction_index(best_out->junction), route);
+    append_table_route(graph_.junction_index(best_in->junction), graph_.junction_index(best_out->junction),
+                       route);
   } else {
     for (std::int32_t id : best_graph.edges) append_edge(graph_, id, route);
   }

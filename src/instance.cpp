@@ -13,16 +13,14 @@ namespace tracs {
 
 namespace {
 
-Cell checked_cell(const Grid& grid, Point p, const char* what, const Scenario& scen,
-                  const ScenRow& row) {
+Cell checked_cell(const Grid& grid, Point p, const char* what, const Scenario& scen, const ScenRow& row) {
   if (!grid.contains(p)) {
-    throw InputError(scen.file, row.line,
-                     fmt::format("{} ({},{}) is outside the {}x{} map", what, p.x, p.y,
-                                 grid.width(), grid.height()));
+    throw InputError(
+        scen.file, row.line,
+        fmt::format("{} ({},{}) is outside the {}x{} map", what, p.x, p.y, grid.width(), grid.height()));
   }
   if (!grid.is_free(p)) {
-    throw InputError(scen.file, row.line,
-                     fmt::format("{} ({},{}) is on a blocked cell", what, p.x, p.y));
+    throw InputError(scen.file, row.line, fmt::format("{} ({},{}) is on a blocked cell", what, p.x, p.y));
   }
   return grid.cell(p);
 }
@@ -48,19 +46,19 @@ Instance make_instance(const Grid& grid, const Scenario& scen, std::size_t n) {
     const Cell s = checked_cell(grid, row.start, "start", scen, row);
     const Cell g = checked_cell(grid, row.goal, "goal", scen, row);
     if (auto [it, fresh] = start_of.emplace(s, i); !fresh) {
-      throw InputError(scen.file, row.line,
-                       fmt::format("robots {} and {} share the start ({},{})", it->second, i,
-                                   row.start.x, row.start.y));
+      throw InputError(
+          scen.file, row.line,
+          fmt::format("robots {} and {} share the start ({},{})", it->second, i, row.start.x, row.start.y));
     }
     if (auto [it, fresh] = goal_of.emplace(g, i); !fresh) {
-      throw InputError(scen.file, row.line,
-                       fmt::format("robots {} and {} share the goal ({},{})", it->second, i,
-                                   row.goal.x, row.goal.y));
+      throw InputError(
+          scen.file, row.line,
+          fmt::format("robots {} and {} share the goal ({},{})", it->second, i, row.goal.x, row.goal.y));
     }
     if (comp.label[s] != comp.label[g]) {
       throw InputError(scen.file, row.line,
-                       fmt::format("goal ({},{}) is unreachable from start ({},{})", row.goal.x,
-                                   row.goal.y, row.start.x, row.start.y));
+                       fmt::format("goal ({},{}) is unreachable from start ({},{})", row.goal.x, row.goal.y,
+                                   row.start.x, row.start.y));
     }
     inst.starts.push_back(s);
     inst.goals.push_back(g);
@@ -76,8 +74,8 @@ Instance random_instance(const Grid& grid, std::size_t n, std::uint64_t seed) {
     if (region >= 0 && comp.label[c] == region) cells.push_back(c);
   }
   if (cells.size() < n) {
-    throw std::invalid_argument(fmt::format(
-        "{} robots asked but the largest free region has only {} cells", n, cells.size()));
+    throw std::invalid_argument(
+        fmt::format("{} robots asked but the largest free region has only {} cells", n, cells.size()));
   }
   Rng rng(seed);
   Instance inst;

@@ -107,9 +107,8 @@ int json_line_of(std::string_view text, const std::vector<std::string>& path) {
   scan.blank();
   for (const std::string& token : path) {
     const int before = scan.line();
-    const bool found = is_index(token) && scan.at('[')
-                           ? scan.enter_element(std::stoull(token))
-                           : scan.enter_member(token);
+    const bool found =
+        is_index(token) && scan.at('[') ? scan.enter_element(std::stoull(token)) : scan.enter_member(token);
     if (!found) return before;
   }
   return scan.line();

@@ -98,8 +98,8 @@ std::uint64_t morton(Point p) {
 
 }  // namespace
 
-std::unique_ptr<JunctionTable> JunctionTable::build(const RoutingGraph& graph,
-                                                    std::size_t max_bytes, int threads) {
+std::unique_ptr<JunctionTable> JunctionTable::build(const RoutingGraph& graph, std::size_t max_bytes,
+                                                    int threads) {
   const std::size_t n = graph.junctions().size();
   if (n == 0 || n > max_bytes / 3 / n) return nullptr;
   const ReverseGraph r = reverse_of(graph);
@@ -123,8 +123,8 @@ std::unique_ptr<JunctionTable> JunctionTable::build(const RoutingGraph& graph,
     std::vector<std::vector<std::int32_t>> buckets(static_cast<std::size_t>(r.max_length) + 1);
     for (std::size_t t = next++; t < n && ok; t = next++) {
       const std::size_t at = table->pos_[t] * n;
-      if (!fill_row(r, static_cast<std::int32_t>(t), table->pos_, dist, buckets,
-                    &table->dist_[at], &table->hop_[at])) {
+      if (!fill_row(r, static_cast<std::int32_t>(t), table->pos_, dist, buckets, &table->dist_[at],
+                    &table->hop_[at])) {
         ok = false;
       }
     }

@@ -38,7 +38,8 @@ struct Node {
 std::uint64_t hash_config(const Config& c) {
   std::uint64_t h = 0x9E3779B97F4A7C15ULL ^ c.size();
   for (std::int32_t v : c) {
-    h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) + 0x9E3779B97F4A7C15ULL + (h << 6) +
+         (h >> 2);
   }
   return h;
 }
@@ -79,8 +80,8 @@ class Search {
   LacamStats stats_;
 };
 
-Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts,
-               const std::vector<Cell>& goals, const LacamOptions& options, const Termination& stop)
+Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts, const std::vector<Cell>& goals,
+               const LacamOptions& options, const Termination& stop)
     : stop_(&stop),
       opt_(options),
       moves_(graph),
@@ -91,7 +92,8 @@ Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts,
       }()),
       start_([&] {
         Config c(starts.size());
-        for (std::size_t i = 0; i < starts.size(); ++i) c[i] = starts[i] == kNoCell ? kGone : moves_.id(starts[i]);
+        for (std::size_t i = 0; i < starts.size(); ++i)
+          c[i] = starts[i] == kNoCell ? kGone : moves_.id(starts[i]);
         return c;
       }()),
       dist_(moves_, goals_, options.variant == Variant::kStay ? options.goal_penalty : 0),
@@ -182,9 +184,10 @@ LacamResult Search::run() {
   for (std::size_t i = 0; i < start_.size(); ++i) away += start_[i] != kGone && start_[i] != goals_[i];
   if (away * dist_.table_bytes() > max_bytes / 2) {
     res.status = PlanStatus::kNoProgress;
-    res.message = fmt::format("no_progress: the configuration search needs about {} MB of distance "
-                              "tables for {} robots off their goals, more than half its {} MB",
-                              (away * dist_.table_bytes()) >> 20, away, opt_.max_memory_mb);
+    res.message = fmt::format(
+        "no_progress: the configuration search needs about {} MB of distance "
+        "tables for {} robots off their goals, more than half its {} MB",
+        (away * dist_.table_bytes()) >> 20, away, opt_.max_memory_mb);
     return res;
   }
   std::vector<Node*> open{make_node(start_, hash_config(start_), nullptr)};
@@ -194,7 +197,8 @@ LacamResult Search::run() {
   while (!open.empty()) {
     if (stop_->time_up()) {
       res.status = PlanStatus::kTimeLimit;
-      res.message = fmt::format("time_limit: passed in the configuration search after {} nodes", stats_.nodes);
+      res.message =
+          fmt::format("time_limit: passed in the configuration search after {} nodes", stats_.nodes);
       res.stats = stats_;
       return res;
     }

@@ -80,10 +80,12 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
       break;
     }
     // The caller's deadline and what is left of its step limit.
-    const std::int64_t left_steps = stop.max_steps() > 0 ? std::max<std::int64_t>(1, stop.max_steps() - last) : 0;
+    const std::int64_t left_steps =
+        stop.max_steps() > 0 ? std::max<std::int64_t>(1, stop.max_steps() - last) : 0;
     double seconds = 0;
     if (stop.deadline()) {
-      seconds = std::max(1e-6, std::chrono::duration<double>(*stop.deadline() - std::chrono::steady_clock::now()).count());
+      seconds = std::max(
+          1e-6, std::chrono::duration<double>(*stop.deadline() - std::chrono::steady_clock::now()).count());
     }
     LacamResult res = lacam_solve(graph, here, goals, stage, Termination(seconds, left_steps));
     account(rep, res);

@@ -55,7 +55,7 @@ int resolve_corners(const Grid& grid, LaneMap& lanes, const std::vector<long lon
 void orient_lane(const Grid& grid, const LaneMap& lanes, std::int32_t id,
                  const std::vector<std::uint8_t>& two_way, std::vector<std::uint8_t>& mask);
 
-std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes,
-                               const std::vector<std::uint8_t>& mask, const GraphOptions& options);
+std::vector<Aisle> find_aisles(const Grid& grid, const LaneMap& lanes, const std::vector<std::uint8_t>& mask,
+                               const GraphOptions& options);
 
 }  // namespace tracs::detail

@@ -4,8 +4,8 @@
 
 namespace tracs {
 
-void LocalSearch::run(const RoutingGraph& g, Cell origin, bool forward, Cell target, int k,
-                      int radius, std::uint64_t& expansions) {
+void LocalSearch::run(const RoutingGraph& g, Cell origin, bool forward, Cell target, int k, int radius,
+                      std::uint64_t& expansions) {
   const Grid& grid = g.grid();
   if (stamp_.size() != grid.size()) {
     stamp_.assign(grid.size(), 0);

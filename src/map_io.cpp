@@ -22,8 +22,8 @@ bool all_blank(const std::vector<TextLine>& lines) {
 }
 
 // Reads "key value" header lines until the `map` line; returns the index of the first row.
-std::size_t parse_header(const std::vector<TextLine>& lines, const std::string& name,
-                         long long& height, long long& width) {
+std::size_t parse_header(const std::vector<TextLine>& lines, const std::string& name, long long& height,
+                         long long& width) {
   height = width = -1;
   bool type_seen = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -50,8 +50,7 @@ std::size_t parse_header(const std::vector<TextLine>& lines, const std::string& 
     }
     long long v = 0;
     if (fields.size() != 2 || !parse_int(fields[1], 1, kMaxMapSide, v)) {
-      throw InputError(name, number,
-                       fmt::format("expected '{} N' with 1 <= N <= {}", key, kMaxMapSide));
+      throw InputError(name, number, fmt::format("expected '{} N' with 1 <= N <= {}", key, kMaxMapSide));
     }
     long long& slot = key == "height" ? height : width;
     if (slot >= 0) throw InputError(name, number, fmt::format("'{}' given twice", key));
@@ -67,16 +66,15 @@ Grid parse_map_lines(const std::vector<TextLine>& lines, const std::string& name
   long long width = 0;
   const std::size_t first = parse_header(lines, name, height, width);
   if (height * width > kMaxMapCells) {
-    throw InputError(name, lines[first - 1].number,
-                     fmt::format("map of {}x{} cells is larger than the limit of {} cells", width,
-                                 height, kMaxMapCells));
+    throw InputError(
+        name, lines[first - 1].number,
+        fmt::format("map of {}x{} cells is larger than the limit of {} cells", width, height, kMaxMapCells));
   }
   const auto w = static_cast<std::size_t>(width);
   const auto h = static_cast<std::size_t>(height);
   if (lines.size() - first < h) {  // before allocating: a short file cannot claim a huge map
     throw InputError(name, lines.back().number,
-                     fmt::format("map has {} rows, header says height {}", lines.size() - first,
-                                 height));
+                     fmt::format("map has {} rows, header says height {}", lines.size() - first, height));
   }
   std::vector<std::uint8_t> mask(w * h, 0);
   for (std::size_t y = 0; y < h; ++y) {
@@ -86,27 +84,26 @@ Grid parse_map_lines(const std::vector<TextLine>& lines, const std::string& name
     }
     const auto& [number, row] = lines[first + y];
     if (row.size() != w) {
-      throw InputError(name, number, fmt::format("row {} has {} cells, header says width {}", y,
-                                                 row.size(), width));
+      throw InputError(name, number,
+                       fmt::format("row {} has {} cells, header says width {}", y, row.size(), width));
     }
     for (std::size_t x = 0; x < w; ++x) {
       const char c = row[x];
       if (is_free_char(c)) {
         mask[y * w + x] = 1;
       } else if (!is_blocked_char(c)) {
-        throw InputError(name, number,
-                         fmt::format("unknown map character '{}' at column {}",
-                                     (c >= 32 && c < 127) ? std::string(1, c)
-                                                          : fmt::format("\\x{:02x}",
-                                                                        static_cast<unsigned char>(c)),
-                                     x + 1));
+        throw InputError(
+            name, number,
+            fmt::format("unknown map character '{}' at column {}",
+                        (c >= 32 && c < 127) ? std::string(1, c)
+                                             : fmt::format("\\x{:02x}", static_cast<unsigned char>(c)),
+                        x + 1));
       }
     }
   }
   for (std::size_t i = first + h; i < lines.size(); ++i) {
     if (!lines[i].text.empty()) {
-      throw InputError(name, lines[i].number,
-                       fmt::format("more rows than the header's height {}", height));
+      throw InputError(name, lines[i].number, fmt::format("more rows than the header's height {}", height));
     }
   }
   return Grid(static_cast<int>(width), static_cast<int>(height), std::move(mask));
@@ -114,9 +111,7 @@ Grid parse_map_lines(const std::vector<TextLine>& lines, const std::string& name
 
 }  // namespace
 
-Grid parse_map(std::istream& in, const std::string& name) {
-  return parse_map_lines(read_lines(in), name);
-}
+Grid parse_map(std::istream& in, const std::string& name) { return parse_map_lines(read_lines(in), name); }
 
 Grid read_map(const std::filesystem::path& file) {
   return parse_map_lines(read_file_lines(file), file.string());

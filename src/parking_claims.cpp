@@ -81,7 +81,8 @@ void SafeParking::update_claims(std::int64_t t) {
   const std::int64_t expiry = 8LL * opt_.claim_radius;
   for (std::size_t i = 0; i < goal_.size(); ++i) {
     if (!claimed_[i]) continue;
-    if (parked_[i] || t - claim_step_[i] > expiry || (shadow_ver_[i] != version_ && !statically_releasable(i))) {
+    if (parked_[i] || t - claim_step_[i] > expiry ||
+        (shadow_ver_[i] != version_ && !statically_releasable(i))) {
       unclaim(i);
     }
   }

@@ -90,7 +90,8 @@ void SafeParking::step(std::int64_t t) {
     // Priority grows while a robot is away from its goal (PIBT).
     priority_[i] = pos_[i] != goal_[i] ? priority_[i] + 1 : priority_[i] - std::floor(priority_[i]);
   }
-  std::stable_sort(order_.begin(), order_.end(), [&](std::int32_t a, std::int32_t b) { return priority_[a] > priority_[b]; });
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::int32_t a, std::int32_t b) { return priority_[a] > priority_[b]; });
   for (std::int32_t i : order_) {
     if (next_[i] == -1) push(i);
   }
@@ -130,7 +131,8 @@ ParkingReport park_with_pibt(const RoutingGraph& graph, const std::vector<Cell>&
   const MoveTable moves(graph);
   const std::size_t n = goals.size();
   paths.assign(n, {});
-  const double table_mb = static_cast<double>(n) * static_cast<double>(moves.size()) * 4.0 / (1024.0 * 1024.0);
+  const double table_mb =
+      static_cast<double>(n) * static_cast<double>(moves.size()) * 4.0 / (1024.0 * 1024.0);
   if (table_mb > static_cast<double>(options.max_memory_mb)) {
     rep.status = PlanStatus::kNoProgress;
     return rep;

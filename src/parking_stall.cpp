@@ -31,10 +31,11 @@ std::string SafeParking::describe_stall(const Grid& grid, std::int64_t t) {
     on_goal += pos_[i] == goal_[i];
     releasable += statically_releasable(i);
   }
-  std::string s = fmt::format("of the {} left, {} stand on their goals and {} could park on theirs", left.size(),
-                              on_goal, releasable);
+  std::string s = fmt::format("of the {} left, {} stand on their goals and {} could park on theirs",
+                              left.size(), on_goal, releasable);
   // The robots that have waited longest first.
-  std::stable_sort(left.begin(), left.end(), [&](std::size_t a, std::size_t b) { return moved_at_[a] < moved_at_[b]; });
+  std::stable_sort(left.begin(), left.end(),
+                   [&](std::size_t a, std::size_t b) { return moved_at_[a] < moved_at_[b]; });
   for (std::size_t k = 0; k < std::min(left.size(), kNamed); ++k) {
     const std::size_t i = left[k];
     s += fmt::format("; robot {} ", i);

@@ -65,21 +65,21 @@ class SafeParking {
   std::int64_t version_ = 0;  // parks so far (events): tables and caches are stamped with it
   std::size_t parked_count_ = 0;
 
-  Mask parked_;   // per robot
-  Mask blocked_;  // per cell: a parked robot stands there
+  Mask parked_;     // per robot
+  Mask blocked_;    // per cell: a parked robot stands there
   Mask fwd_, bwd_;  // per cell: reached from / reaches ref_, with the current walls
   Mask trial_fwd_, trial_bwd_;
-  std::vector<std::int64_t> table_ver_;  // per robot: version its distance table started at
+  std::vector<std::int64_t> table_ver_;   // per robot: version its distance table started at
   std::vector<std::int64_t> static_ver_;  // per robot: cache of statically_releasable
   Mask static_ok_;
   std::vector<std::int64_t> checked_ver_, checked_step_;  // per robot: last release test
 
-  std::vector<std::int32_t> pocket_;  // per cell: dead-end group (-1: reaches ref_)
-  std::vector<int> pocket_load_;      // per group: unreleased robots inside or entering
+  std::vector<std::int32_t> pocket_;    // per cell: dead-end group (-1: reaches ref_)
+  std::vector<int> pocket_load_;        // per group: unreleased robots inside or entering
   std::vector<std::int32_t> robot_at_;  // per cell: unreleased robot there (-1: none)
 
-  std::vector<std::int32_t> claim_owner_;            // per cell: reserving robot (-1: none)
-  std::vector<std::vector<std::int32_t>> shadow_;    // per robot, sorted cells
+  std::vector<std::int32_t> claim_owner_;          // per cell: reserving robot (-1: none)
+  std::vector<std::vector<std::int32_t>> shadow_;  // per robot, sorted cells
   std::vector<std::int64_t> shadow_ver_, claim_step_;
   Mask claimed_;
 
@@ -95,7 +95,6 @@ class SafeParking {
   std::uint32_t stamp_ = 0;
 
   std::size_t group_parks_ = 0, release_tests_ = 0;
-
 };
 
 }  // namespace tracs::parking

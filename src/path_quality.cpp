@@ -17,8 +17,7 @@ int bucket_of(int d) {
   return -1;
 }
 
-std::vector<PathQualityPair> sample_path_quality_pairs(const Grid& grid,
-                                                       const PathQualityOptions& options) {
+std::vector<PathQualityPair> sample_path_quality_pairs(const Grid& grid, const PathQualityOptions& options) {
   std::vector<Cell> free;
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
     if (grid.is_free(c)) free.push_back(c);
@@ -33,8 +32,7 @@ std::vector<PathQualityPair> sample_path_quality_pairs(const Grid& grid,
   // keep us sampling forever, so the number of starts is bounded.
   const std::size_t max_starts = 20 * static_cast<std::size_t>(options.pairs_per_bucket) + 200;
   for (std::size_t tries = 0; tries < max_starts; ++tries) {
-    if (std::all_of(have.begin(), have.end(),
-                    [&](int h) { return h >= options.pairs_per_bucket; })) {
+    if (std::all_of(have.begin(), have.end(), [&](int h) { return h >= options.pairs_per_bucket; })) {
       break;
     }
     const Cell s = free[rng.below(free.size())];

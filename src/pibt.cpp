@@ -10,8 +10,8 @@ namespace {
 constexpr std::uint32_t kDemanded = GoalDistances::kUnreachable - 1;
 }  // namespace
 
-Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals,
-           Variant variant, std::uint64_t seed)
+Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals, Variant variant,
+           std::uint64_t seed)
     : moves_(&moves),
       dist_(&dist),
       goals_(std::move(goals)),

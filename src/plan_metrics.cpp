@@ -72,8 +72,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
   j["route_length"] = m.route_length;
   nlohmann::json pq = nlohmann::json::object();
   for (const QualityBucket& q : m.path_quality) {
-    pq[q.name] = {{"count", q.count}, {"mean", q.mean}, {"median", q.median}, {"p5", q.p5},
-                  {"p95", q.p95}};
+    pq[q.name] = {{"count", q.count}, {"mean", q.mean}, {"median", q.median}, {"p5", q.p5}, {"p95", q.p95}};
   }
   j["path_quality"] = pq;
   const FinishReport& f = m.finisher;

@@ -57,9 +57,10 @@ bool search_from_start(const RoutingGraph& graph, const Instance& inst, const Pl
   LacamResult r = lacam_solve(graph, inst.starts, inst.goals, search_options(options), stop);
   if (r.status == PlanStatus::kNoRoute) {
     out.status = PlanStatus::kNoRoute;
-    out.message = fmt::format("no_route: no plan exists; the configuration search from the start "
-                              "saw all {} configurations reachable along the allowed moves",
-                              r.stats.nodes);
+    out.message = fmt::format(
+        "no_route: no plan exists; the configuration search from the start "
+        "saw all {} configurations reachable along the allowed moves",
+        r.stats.nodes);
     return true;
   }
   if (r.status != PlanStatus::kSolved) return false;
@@ -83,10 +84,10 @@ void finish_by_search(const RoutingGraph& graph, const Instance& inst, const Pla
     sched.message.clear();
     return;
   }
-  sched.message += fmt::format("; the configuration search from step {} ({} robots unfinished) ran "
-                               "{} stages, {} nodes, and ended {} with {} robots unfinished",
-                               report.from_step, report.unfinished, report.stages,
-                               report.stats.nodes, to_string(report.status), left);
+  sched.message += fmt::format(
+      "; the configuration search from step {} ({} robots unfinished) ran "
+      "{} stages, {} nodes, and ended {} with {} robots unfinished",
+      report.from_step, report.unfinished, report.stages, report.stats.nodes, to_string(report.status), left);
   if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
 }
 
@@ -110,8 +111,9 @@ std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
   return o;
 }
 
-
-std::ptrdiff_t count_unfinished(const ScheduleResult& r) { return std::count(r.finish.begin(), r.finish.end(), -1); }
+std::ptrdiff_t count_unfinished(const ScheduleResult& r) {
+  return std::count(r.finish.begin(), r.finish.end(), -1);
+}
 
 // One run of safe parking from the start; what it leaves unfinished goes to the search.
 ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
@@ -129,8 +131,9 @@ ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const 
   }
   read_finish(inst, options.variant, sched.solution.paths, sched.finish);
   if (parking.status == PlanStatus::kSolved) return sched;
-  sched.message = fmt::format("{}: safe parking released {} of {} robots in {} steps ({})", to_string(parking.status),
-                              parking.parked, inst.size(), parking.steps, parking.stall);
+  sched.message =
+      fmt::format("{}: safe parking released {} of {} robots in {} steps ({})", to_string(parking.status),
+                  parking.parked, inst.size(), parking.steps, parking.stall);
   if (parking.status == PlanStatus::kNoProgress && options.finish_with_search) {
     finish_by_search(graph, inst, options, stop, sched, report);
   }
@@ -186,9 +189,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   const Grid& grid = graph.grid();
   PlanResult res;
   res.solution.variant = options.variant;
-  const std::int64_t max_steps = options.max_steps > 0
-                                     ? options.max_steps
-                                     : 64LL * (grid.width() + grid.height()) + 1000;
+  const std::int64_t max_steps =
+      options.max_steps > 0 ? options.max_steps : 64LL * (grid.width() + grid.height()) + 1000;
   const Clock::time_point clock_start = options.clock_start.value_or(t0);
   const Termination stop(options.time_limit_s, max_steps, clock_start);
   auto time_up_in = [&](const char* phase) {
@@ -230,7 +232,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   if (time_up_in("goal-aware route refinement")) return finish();
 
   const Clock::time_point t1 = Clock::now();
-  const int attempts = stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
+  const int attempts =
+      stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
   ScheduleResult best;
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) break;

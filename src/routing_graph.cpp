@@ -147,8 +147,7 @@ void RoutingGraph::derive_segments() {
 std::span<const std::int32_t> RoutingGraph::out_edges(Cell junction) const {
   const std::int32_t j = junction_index_[junction];
   if (j < 0) return {};
-  return {out_ids_.data() + out_begin_[j],
-          static_cast<std::size_t>(out_begin_[j + 1] - out_begin_[j])};
+  return {out_ids_.data() + out_begin_[j], static_cast<std::size_t>(out_begin_[j + 1] - out_begin_[j])};
 }
 
 std::int32_t RoutingGraph::edge_from(Cell junction, Cell next) const {

@@ -74,8 +74,8 @@ Scenario read_scen(const std::filesystem::path& file) {
 void write_scen(std::ostream& out, const std::vector<ScenRow>& rows) {
   out << "version 1\n";
   for (const auto& r : rows) {
-    out << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.8f}\n", r.bucket, r.map, r.map_width,
-                       r.map_height, r.start.x, r.start.y, r.goal.x, r.goal.y, r.optimal);
+    out << fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{:.8f}\n", r.bucket, r.map, r.map_width, r.map_height,
+                       r.start.x, r.start.y, r.goal.x, r.goal.y, r.optimal);
   }
 }
 

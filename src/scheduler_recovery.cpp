@@ -158,8 +158,7 @@ bool step_aside(State& s, std::int32_t robot, std::int32_t other) {
   // A side cell the other robot is not about to drive through: there it can pass.
   auto on_its_way = [&](Cell c) {
     const std::size_t end = std::min<std::size_t>(o.route.size(), o.pos + 4);
-    return std::find(o.route.begin() + o.pos + 1, o.route.begin() + end, c) !=
-           o.route.begin() + end;
+    return std::find(o.route.begin() + o.pos + 1, o.route.begin() + end, c) != o.route.begin() + end;
   };
   // A side cell on the other's way only helps if the robot drives on from it, ahead of the
   // other, instead of coming straight back.

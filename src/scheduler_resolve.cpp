@@ -33,8 +33,8 @@ void rotate_cycles(State& s) {
       cur = s.occ[s.want[cur]];
     }
     std::size_t cycle_from = s.stack.size();
-    if (cur >= 0 && s.req[cur] == Request::kOnStack && s.stack_at[cur] < static_cast<std::int32_t>(s.stack.size()) &&
-        s.stack[s.stack_at[cur]] == cur) {
+    if (cur >= 0 && s.req[cur] == Request::kOnStack &&
+        s.stack_at[cur] < static_cast<std::int32_t>(s.stack.size()) && s.stack[s.stack_at[cur]] == cur) {
       const auto at = static_cast<std::size_t>(s.stack_at[cur]);
       if (s.stack.size() - at >= 3) cycle_from = at;
     }

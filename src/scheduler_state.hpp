@@ -13,7 +13,8 @@ namespace tracs::sched {
 
 inline constexpr std::int32_t kNone = -1;
 inline constexpr std::int32_t kMixedKey = INT32_MIN;
-inline constexpr std::int32_t kJunctionGoal = -2;  // goal_depth of a goal on a junction  // segment held by robots of several keys
+inline constexpr std::int32_t kJunctionGoal =
+    -2;  // goal_depth of a goal on a junction  // segment held by robots of several keys
 
 enum class Phase : std::uint8_t { kMoving, kParked, kGone };
 
@@ -23,16 +24,16 @@ struct Robot {
   Cell cell = kNoCell;
   Cell goal = kNoCell;
   Phase phase = Phase::kMoving;
-  std::int32_t wait = 0;      // consecutive steps held while it had a next move
-  std::int32_t reroutes = 0;  // detours and step-asides so far (bounded)
-  std::int32_t edge = kNone;  // edge whose load counts this robot
-  std::int32_t seg = kNone;   // two-way segment whose lock counts this robot
-  std::int32_t seg_key = 0;   // its traversal key there
-  Cell detour_seen = kNoCell; // parked cell the last detour search already considered
-  bool counted = false;       // its remaining route counts in State::demand
-  std::int32_t holds = 0;     // loops driven instead of parking on a goal still in demand
+  std::int32_t wait = 0;        // consecutive steps held while it had a next move
+  std::int32_t reroutes = 0;    // detours and step-asides so far (bounded)
+  std::int32_t edge = kNone;    // edge whose load counts this robot
+  std::int32_t seg = kNone;     // two-way segment whose lock counts this robot
+  std::int32_t seg_key = 0;     // its traversal key there
+  Cell detour_seen = kNoCell;   // parked cell the last detour search already considered
+  bool counted = false;         // its remaining route counts in State::demand
+  std::int32_t holds = 0;       // loops driven instead of parking on a goal still in demand
   std::int32_t gate_loops = 0;  // loops driven while deeper goals in its aisle were pending
-  std::vector<Cell> path;     // executed cells, path[t] at step t
+  std::vector<Cell> path;       // executed cells, path[t] at step t
 };
 
 // Outcome of one robot's request in the current step.
@@ -51,17 +52,17 @@ struct State {
   std::vector<std::int64_t> claim_step;  // step for which `claim` is valid
   std::vector<std::int64_t> freed_step;  // step at which the cell is known free for t+1
   std::vector<Cell> free_cells;
-  std::vector<std::int32_t> edge_load;   // moving robots inside each edge
-  std::vector<std::int32_t> edge_cap;    // C(e)
-  std::vector<std::int64_t> edge_entry;  // H(e): last step a robot entered e
-  std::vector<std::int32_t> seg_inside;  // robots counted in each two-way segment
-  std::vector<std::int32_t> seg_key;     // the key they share (kMixedKey when not)
+  std::vector<std::int32_t> edge_load;     // moving robots inside each edge
+  std::vector<std::int32_t> edge_cap;      // C(e)
+  std::vector<std::int64_t> edge_entry;    // H(e): last step a robot entered e
+  std::vector<std::int32_t> seg_inside;    // robots counted in each two-way segment
+  std::vector<std::int32_t> seg_key;       // the key they share (kMixedKey when not)
   std::vector<std::int64_t> seg_ask_step;  // step of the last admission into the segment
   std::vector<std::int32_t> seg_ask_key;   // and its key
-  std::vector<std::uint8_t> seg_lane;    // segment is a lane (no cell has 3+ segment links)
-  std::vector<std::int32_t> penalty;     // per cell: park_penalty under parked robots
-  std::vector<std::int32_t> demand;      // per cell: robots whose remaining route crosses it
-  std::vector<std::int32_t> gate_begin;  // per edge: robots with goals inside it (CSR)
+  std::vector<std::uint8_t> seg_lane;      // segment is a lane (no cell has 3+ segment links)
+  std::vector<std::int32_t> penalty;       // per cell: park_penalty under parked robots
+  std::vector<std::int32_t> demand;        // per cell: robots whose remaining route crosses it
+  std::vector<std::int32_t> gate_begin;    // per edge: robots with goals inside it (CSR)
   std::vector<std::int32_t> gate_robots;
   std::vector<std::int32_t> goal_depth;  // per robot: index of its goal in its one-way edge
   std::vector<std::uint8_t> decision;    // per cell: more than one allowed move out
@@ -80,9 +81,7 @@ struct State {
 
   bool parked_at(Cell c) const { return occ[c] >= 0 && robots[occ[c]].phase == Phase::kParked; }
   // Edge whose interior holds c, kNone for junctions.
-  std::int32_t interior_edge(Cell c) const {
-    return graph.is_junction(c) ? kNone : graph.edge_of(c);
-  }
+  std::int32_t interior_edge(Cell c) const { return graph.is_junction(c) ? kNone : graph.edge_of(c); }
 };
 
 // Admission (scheduler_admission.cpp): the paper's movement policy.

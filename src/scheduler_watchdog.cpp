@@ -24,13 +24,12 @@ void Watchdog::observe(const State& s, bool moved) {
 std::optional<std::string> Watchdog::check(const State& s) const {
   const auto n = static_cast<std::int32_t>(s.robots.size());
   if (s.t - last_move_ > stall_bound_) {
-    return fmt::format("deadlock: no robot moved since step {} ({} of {} robots unfinished): {}",
-                       last_move_, n - s.finished, n, describe_unfinished(s, 8));
+    return fmt::format("deadlock: no robot moved since step {} ({} of {} robots unfinished): {}", last_move_,
+                       n - s.finished, n, describe_unfinished(s, 8));
   }
   if (s.t - last_finish_ > livelock_bound_) {
-    return fmt::format(
-        "livelock: no robot finished since step {} ({} of {} robots unfinished): {}",
-        last_finish_, n - s.finished, n, describe_unfinished(s, 8));
+    return fmt::format("livelock: no robot finished since step {} ({} of {} robots unfinished): {}",
+                       last_finish_, n - s.finished, n, describe_unfinished(s, 8));
   }
   return std::nullopt;
 }
@@ -55,8 +54,7 @@ std::string describe_unfinished(const State& s, int limit) {
       if (r.reroutes > 0) out += fmt::format(" (re-routed {} times)", r.reroutes);
       const std::int32_t o = s.occ[next];
       if (o >= 0) {
-        out += fmt::format(" held by robot {}{}", o,
-                           s.robots[o].phase == Phase::kParked ? " (parked)" : "");
+        out += fmt::format(" held by robot {}{}", o, s.robots[o].phase == Phase::kParked ? " (parked)" : "");
       }
     }
   }

@@ -53,8 +53,7 @@ class JsonReader {
       here.push_back(std::to_string(t));
       const Point p = point(v[t], here);
       if (!grid_.contains(p)) {
-        fail(here, fmt::format("({},{}) is outside the {}x{} map", p.x, p.y, grid_.width(),
-                               grid_.height()));
+        fail(here, fmt::format("({},{}) is outside the {}x{} map", p.x, p.y, grid_.width(), grid_.height()));
       }
       out.push_back(grid_.cell(p));
     }
@@ -67,8 +66,8 @@ class JsonReader {
     f.format = SolutionFormat::kJson;
     f.meta.solver.clear();
     if (root.contains("variant")) {
-      const auto v = root["variant"].is_string() ? parse_variant(root["variant"].get<std::string>())
-                                                 : std::nullopt;
+      const auto v =
+          root["variant"].is_string() ? parse_variant(root["variant"].get<std::string>()) : std::nullopt;
       if (!v) fail({"variant"}, "expected \"stay\" or \"vanish\"");
       f.solution.variant = *v;
       f.variant_given = true;
@@ -104,7 +103,8 @@ class JsonReader {
   }
 
   void read_agents(const json& root, SolutionFile& f) const {
-    if (!root.contains("agents") || !root["agents"].is_array()) fail({"agents"}, "expected an array of agents");
+    if (!root.contains("agents") || !root["agents"].is_array())
+      fail({"agents"}, "expected an array of agents");
     const json& agents = root["agents"];
     const std::size_t n = agents.size();
     f.agents = n;
@@ -155,14 +155,14 @@ class JsonReader {
 
 }  // namespace
 
-SolutionFile parse_solution_json(const std::string& text, const std::string& name,
-                                 const Grid& grid) {
+SolutionFile parse_solution_json(const std::string& text, const std::string& name, const Grid& grid) {
   json root;
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+    const int line = 1 + static_cast<int>(std::count(text.begin(),
+                                                     text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
     std::string what = e.what();
     const std::size_t colon = what.find(": ", what.find("column"));
     if (colon != std::string::npos) what = what.substr(colon + 2);

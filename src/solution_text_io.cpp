@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <istream>
 #include <iterator>
 #include <limits>
-#include <istream>
 #include <ostream>
 #include <stdexcept>
 #include <string_view>
@@ -77,13 +77,14 @@ Cell checked_cell(const Grid& grid, Point p, const std::string& name, int line, 
   return grid.cell(p);
 }
 
-long long header_int(std::string_view value, const std::string& key, const std::string& name,
-                     int line, long long lo) {
+long long header_int(std::string_view value, const std::string& key, const std::string& name, int line,
+                     long long lo) {
   long long v = 0;
   const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
   if (ec != std::errc() || ptr != value.data() + value.size() || v < lo) {
-    throw InputError(name, line, fmt::format("'{}=' expects {}integer, got '{}'", key,
-                                             lo == 0 ? "a non-negative " : "an ", value));
+    throw InputError(
+        name, line,
+        fmt::format("'{}=' expects {}integer, got '{}'", key, lo == 0 ? "a non-negative " : "an ", value));
   }
   return v;
 }

@@ -22,14 +22,14 @@ long long settle_step(const std::vector<Cell>& path) {
 
 namespace tracs {
 
-void write_solution_text(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta) {
+void write_solution_text(std::ostream& out, const Grid& grid, const Instance& inst, const Solution& solution,
+                         const SolutionMeta& meta) {
   if (solution.variant != Variant::kStay) {
     throw std::invalid_argument("the text solution format holds stay plans; write vanish plans as JSON");
   }
   if (solution.paths.size() != inst.size()) {
-    throw std::invalid_argument(fmt::format("solution has {} paths for {} robots",
-                                            solution.paths.size(), inst.size()));
+    throw std::invalid_argument(
+        fmt::format("solution has {} paths for {} robots", solution.paths.size(), inst.size()));
   }
   long long soc = 0;
   long long makespan = 0;
@@ -62,12 +62,11 @@ void write_solution_text(std::ostream& out, const Grid& grid, const Instance& in
   }
 }
 
-
-void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta) {
+void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst, const Solution& solution,
+                         const SolutionMeta& meta) {
   if (solution.paths.size() != inst.size()) {
-    throw std::invalid_argument(fmt::format("solution has {} paths for {} robots",
-                                            solution.paths.size(), inst.size()));
+    throw std::invalid_argument(
+        fmt::format("solution has {} paths for {} robots", solution.paths.size(), inst.size()));
   }
   const bool stay = solution.variant == Variant::kStay;
   long long soc = 0;
@@ -90,8 +89,9 @@ void write_solution_json(std::ostream& out, const Grid& grid, const Instance& in
     fmt::format_to(std::back_inserter(s), "[{},{}]", p.x, p.y);
   };
   // One agent per line: compact, yet diffable and greppable.
-  out << "{\"variant\":\"" << to_string(solution.variant) << "\",\"map\":"
-      << nlohmann::json(meta.map_file).dump() << ",\"solver\":" << nlohmann::json(meta.solver).dump()
+  out << "{\"variant\":\"" << to_string(solution.variant)
+      << "\",\"map\":" << nlohmann::json(meta.map_file).dump()
+      << ",\"solver\":" << nlohmann::json(meta.solver).dump()
       << ",\"solved\":" << (meta.solved ? "true" : "false") << ",\n\"agents\":[\n";
   std::string s;
   for (std::size_t i = 0; i < inst.size(); ++i) {

@@ -4,12 +4,18 @@ namespace tracs {
 
 std::string_view to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kSolved: return "solved";
-    case PlanStatus::kTimeLimit: return "time_limit";
-    case PlanStatus::kStepLimit: return "step_limit";
-    case PlanStatus::kNoProgress: return "no_progress";
-    case PlanStatus::kNoRoute: return "no_route";
-    case PlanStatus::kInvalidPlan: return "invalid_plan";
+    case PlanStatus::kSolved:
+      return "solved";
+    case PlanStatus::kTimeLimit:
+      return "time_limit";
+    case PlanStatus::kStepLimit:
+      return "step_limit";
+    case PlanStatus::kNoProgress:
+      return "no_progress";
+    case PlanStatus::kNoRoute:
+      return "no_route";
+    case PlanStatus::kInvalidPlan:
+      return "invalid_plan";
   }
   return "unknown";
 }
@@ -20,8 +26,8 @@ Termination::Termination(double time_limit_s, std::int64_t max_steps, Clock::tim
   // behaviour in the conversion); such a limit, like NaN or <= 0, means none.
   constexpr double kMaxLimit = 1e9;
   if (time_limit_s > 0 && time_limit_s <= kMaxLimit) {
-    deadline_ = start + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(time_limit_s));
+    deadline_ =
+        start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
   }
 }
 

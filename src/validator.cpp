@@ -15,14 +15,21 @@ std::string xy(Point p) { return fmt::format("({},{})", p.x, p.y); }
 class Checker {
  public:
   Checker(const Grid& grid, const Instance& inst, const Solution& sol, const ValidationOptions& opt)
-      : grid_(grid), inst_(inst), sol_(sol), opt_(opt),
+      : grid_(grid),
+        inst_(inst),
+        sol_(sol),
+        opt_(opt),
         robots_(std::min(inst.size(), sol.paths.size())),
         stay_(sol.variant == Variant::kStay) {}
 
   void run() {
     if (sol_.paths.size() != inst_.size()) {
-      add({ViolationKind::kRobotCount, -1, static_cast<int>(sol_.paths.size()),
-           static_cast<int>(inst_.size()), {-1, -1}, {-1, -1}});
+      add({ViolationKind::kRobotCount,
+           -1,
+           static_cast<int>(sol_.paths.size()),
+           static_cast<int>(inst_.size()),
+           {-1, -1},
+           {-1, -1}});
     }
     std::size_t horizon = 0;
     for (std::size_t i = 0; i < robots_; ++i) horizon = std::max(horizon, sol_.paths[i].size());
@@ -66,8 +73,7 @@ class Checker {
       if (p.empty()) {
         add({ViolationKind::kMissingStep, 0, static_cast<int>(i), -1, {-1, -1}, {-1, -1}});
       } else if (p[0] != kNoCell && p[0] != inst_.starts[i]) {
-        add({ViolationKind::kWrongStart, 0, static_cast<int>(i), -1, where(p[0]),
-             where(inst_.starts[i])});
+        add({ViolationKind::kWrongStart, 0, static_cast<int>(i), -1, where(p[0]), where(inst_.starts[i])});
       }
     }
   }
@@ -134,14 +140,22 @@ class Checker {
 
 std::string_view to_string(ViolationKind kind) {
   switch (kind) {
-    case ViolationKind::kRobotCount: return "robot_count";
-    case ViolationKind::kMissingStep: return "missing_step";
-    case ViolationKind::kWrongStart: return "wrong_start";
-    case ViolationKind::kWrongGoal: return "wrong_goal";
-    case ViolationKind::kBadMove: return "bad_move";
-    case ViolationKind::kBlockedCell: return "blocked_cell";
-    case ViolationKind::kVertexConflict: return "vertex_conflict";
-    case ViolationKind::kSwapConflict: return "swap_conflict";
+    case ViolationKind::kRobotCount:
+      return "robot_count";
+    case ViolationKind::kMissingStep:
+      return "missing_step";
+    case ViolationKind::kWrongStart:
+      return "wrong_start";
+    case ViolationKind::kWrongGoal:
+      return "wrong_goal";
+    case ViolationKind::kBadMove:
+      return "bad_move";
+    case ViolationKind::kBlockedCell:
+      return "blocked_cell";
+    case ViolationKind::kVertexConflict:
+      return "vertex_conflict";
+    case ViolationKind::kSwapConflict:
+      return "swap_conflict";
   }
   return "unknown";
 }
@@ -156,20 +170,20 @@ std::string Violation::describe() const {
       return fmt::format("wrong start: robot {} starts at {}, its start is {}", robot, xy(cell),
                          xy(other_cell));
     case ViolationKind::kWrongGoal:
-      return fmt::format("wrong goal: robot {} ends at {} at step {}, its goal is {}", robot,
-                         xy(cell), step, xy(other_cell));
+      return fmt::format("wrong goal: robot {} ends at {} at step {}, its goal is {}", robot, xy(cell), step,
+                         xy(other_cell));
     case ViolationKind::kBadMove:
-      return fmt::format("bad move at step {}: robot {} jumps from {} to {}", step, robot,
-                         xy(other_cell), xy(cell));
+      return fmt::format("bad move at step {}: robot {} jumps from {} to {}", step, robot, xy(other_cell),
+                         xy(cell));
     case ViolationKind::kBlockedCell:
       return cell.x < 0 ? fmt::format("blocked cell at step {}: robot {} is outside the map", step, robot)
                         : fmt::format("blocked cell at step {}: robot {} on {}", step, robot, xy(cell));
     case ViolationKind::kVertexConflict:
-      return fmt::format("vertex conflict at step {}: robots {} and {} both at {}", step, robot,
-                         other, xy(cell));
+      return fmt::format("vertex conflict at step {}: robots {} and {} both at {}", step, robot, other,
+                         xy(cell));
     case ViolationKind::kSwapConflict:
-      return fmt::format("swap conflict at step {}: robots {} and {} swap {} and {}", step, robot,
-                         other, xy(other_cell), xy(cell));
+      return fmt::format("swap conflict at step {}: robots {} and {} swap {} and {}", step, robot, other,
+                         xy(other_cell), xy(cell));
   }
   return "unknown violation";
 }

@@ -24,7 +24,8 @@ const Preset kPresets[] = {
 
 void check_layout(const WarehouseLayout& l) {
   auto at_least = [](int v, int lo, const char* what) {
-    if (v < lo) throw std::invalid_argument(fmt::format("warehouse layout: {} must be >= {}, got {}", what, lo, v));
+    if (v < lo)
+      throw std::invalid_argument(fmt::format("warehouse layout: {} must be >= {}, got {}", what, lo, v));
   };
   at_least(l.shelf_length, 1, "shelf_length");
   at_least(l.shelf_depth, 1, "shelf_depth");
@@ -41,7 +42,8 @@ void check_layout(const WarehouseLayout& l) {
   const long long h = 2LL * l.wall + 2LL * l.border + 1LL * l.block_rows * l.shelf_depth +
                       (l.block_rows - 1LL) * l.aisle_width;
   if (w > kMaxMapSide || h > kMaxMapSide || w * h > kMaxMapCells) {
-    throw std::invalid_argument(fmt::format("warehouse layout: {}x{} (height x width) exceeds the map size limit", h, w));
+    throw std::invalid_argument(
+        fmt::format("warehouse layout: {}x{} (height x width) exceeds the map size limit", h, w));
   }
 }
 

@@ -37,8 +37,7 @@ inline CliResult run_cli(const std::string& args, int timeout_s = 0) {
 class TempDir {
  public:
   explicit TempDir(const std::string& tag) {
-    path_ = std::filesystem::temp_directory_path() /
-            ("tracs-test-" + tag + "-" + std::to_string(::getpid()));
+    path_ = std::filesystem::temp_directory_path() / ("tracs-test-" + tag + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

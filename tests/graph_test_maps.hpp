@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "test_maps.hpp"
 #include "tracs/grid.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/routing_graph.hpp"
-#include "test_maps.hpp"
 
 namespace tracs::testing {
 

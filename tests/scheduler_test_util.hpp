@@ -8,13 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "test_maps.hpp"
 #include "tracs/cell_search.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/routing_graph.hpp"
 #include "tracs/solution.hpp"
-
-#include "test_maps.hpp"
 
 namespace tracs::testutil {
 
@@ -36,8 +35,8 @@ inline std::vector<std::uint8_t> alternating_moves(const Grid& g) {
 }
 
 // Cells reachable from `root` along the mask (forward) or reaching it (backward).
-inline std::vector<std::uint8_t> reach(const Grid& g, const std::vector<std::uint8_t>& m,
-                                       Cell root, bool forward) {
+inline std::vector<std::uint8_t> reach(const Grid& g, const std::vector<std::uint8_t>& m, Cell root,
+                                       bool forward) {
   std::vector<std::uint8_t> seen(g.size(), 0);
   std::vector<Cell> stack{root};
   seen[root] = 1;
@@ -82,15 +81,16 @@ inline void make_strongly_connected(const Grid& g, std::vector<std::uint8_t>& m,
 inline std::vector<std::vector<Cell>> shortest_routes(const RoutingGraph& g, const Instance& inst) {
   CellSearch search(g);
   std::vector<std::vector<Cell>> routes(inst.size());
-  for (std::size_t i = 0; i < inst.size(); ++i) search.find(inst.starts[i], inst.goals[i], SearchCosts{}, routes[i]);
+  for (std::size_t i = 0; i < inst.size(); ++i)
+    search.find(inst.starts[i], inst.goals[i], SearchCosts{}, routes[i]);
   return routes;
 }
 
 // Every problem of the plan, empty when valid: starts, goals, moves along the graph's allowed
 // moves, vertex conflicts and swaps, with stay / vanish occupancy after a path ends.
 // With complete = false (a failed run's prefix) paths need not end on their goals.
-inline std::vector<std::string> check_plan(const RoutingGraph& g, const Instance& inst,
-                                           const Solution& sol, bool complete = true) {
+inline std::vector<std::string> check_plan(const RoutingGraph& g, const Instance& inst, const Solution& sol,
+                                           bool complete = true) {
   std::vector<std::string> errors;
   const std::size_t n = inst.size();
   if (sol.paths.size() != n) return {"wrong number of paths"};
@@ -99,7 +99,8 @@ inline std::vector<std::string> check_plan(const RoutingGraph& g, const Instance
     const auto& p = sol.paths[i];
     if (p.empty()) return {fmt::format("robot {}: empty path", i)};
     if (p.front() != inst.starts[i]) errors.push_back(fmt::format("robot {}: wrong start", i));
-    if (complete && p.back() != inst.goals[i]) errors.push_back(fmt::format("robot {}: ends off its goal", i));
+    if (complete && p.back() != inst.goals[i])
+      errors.push_back(fmt::format("robot {}: ends off its goal", i));
     for (std::size_t t = 1; t < p.size(); ++t) {
       if (p[t] != p[t - 1] && !g.allows(p[t - 1], p[t])) {
         errors.push_back(fmt::format("robot {}: move at step {} not allowed", i, t));

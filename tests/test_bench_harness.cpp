@@ -19,8 +19,7 @@ using namespace tracs::harness;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tracs-harness-" + name + "-" +
-                                                  std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() / ("tracs-harness-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -50,10 +49,12 @@ TEST(PeerCommand, RejectsBadSpecs) {
 }
 
 TEST(PeerCommand, ExpandsAndQuotesOnlyUnsafeValues) {
-  const std::string cmd = expand_command(
-      "p -m {map} -N {n} -o {out} -t {time_limit} {seed}",
-      {{"map", "/tmp/a.map"}, {"n", "20"}, {"out", "/tmp/my plan's.txt"},
-       {"time_limit", "600"}, {"seed", "3"}});
+  const std::string cmd =
+      expand_command("p -m {map} -N {n} -o {out} -t {time_limit} {seed}", {{"map", "/tmp/a.map"},
+                                                                           {"n", "20"},
+                                                                           {"out", "/tmp/my plan's.txt"},
+                                                                           {"time_limit", "600"},
+                                                                           {"seed", "3"}});
   EXPECT_EQ(cmd, "p -m /tmp/a.map -N 20 -o '/tmp/my plan'\\''s.txt' -t 600 3");
   // Braces that are not placeholders (shell groups, awk) pass through untouched.
   EXPECT_EQ(expand_command("{ echo {n}; } && awk '{print $1}'", {{"n", "5"}}),
@@ -95,8 +96,8 @@ TEST(ChildProcess, ReturnsTheChildsOutputAndPeakRss) {
 }
 
 TEST(ChildProcess, AThrowingChildExitsWithCode3) {
-  const ChildResult r = run_in_child([](std::string&) { throw std::runtime_error("boom"); },
-                                     std::chrono::seconds(20));
+  const ChildResult r =
+      run_in_child([](std::string&) { throw std::runtime_error("boom"); }, std::chrono::seconds(20));
   EXPECT_EQ(r.status, ChildStatus::kExited);
   EXPECT_EQ(r.exit_code, 3);
 }

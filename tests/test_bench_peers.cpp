@@ -23,8 +23,7 @@ namespace {
 const fs::path kData = TRACS_TEST_DATA;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("tracs-peers-" + name + "-" + std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() / ("tracs-peers-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -48,14 +47,12 @@ TEST(PlanCheck, PartialPlanIsInvalidButRecognised) {
   EXPECT_TRUE(ok.valid);
   EXPECT_EQ(ok.soc, 4);
   EXPECT_EQ(ok.makespan, 2);
-  const PlanCheck part =
-      check_plan_file(grid, inst, kData / "bench/tiny-partial.txt", Variant::kStay);
+  const PlanCheck part = check_plan_file(grid, inst, kData / "bench/tiny-partial.txt", Variant::kStay);
   EXPECT_TRUE(part.readable);
   EXPECT_FALSE(part.valid);
   EXPECT_TRUE(part.only_goal_violations);
   EXPECT_EQ(part.stats.robots_at_goal, 1);
-  const PlanCheck bad =
-      check_plan_file(grid, inst, kData / "bench/tiny-invalid.txt", Variant::kStay);
+  const PlanCheck bad = check_plan_file(grid, inst, kData / "bench/tiny-invalid.txt", Variant::kStay);
   EXPECT_FALSE(bad.valid);
   EXPECT_FALSE(bad.only_goal_violations);
   const PlanCheck none = check_plan_file(grid, inst, kData / "bench/missing.txt", Variant::kStay);
@@ -67,22 +64,22 @@ TEST(BenchPeers, ValidInvalidAndHangingPeersGetHonestRows) {
   const fs::path out = fresh_dir("movingai");
   const fs::path peers = kData / "peers";
   const std::string cmd =
-      std::string(TRACS_CLI) + " bench movingai --no-tracs --no-figures --time-limit 0.5" +
-      " --map " + (kData / "bench/tiny.map").string() +
-      " --scens " + (kData / "bench/tiny.scen").string() + " --n 2 --out " + out.string() +
-      " --peer 'good=sh " + (peers / "copy_valid.sh").string() + " {out}'" +
-      " --peer 'bad=sh " + (peers / "write_invalid.sh").string() + " {out}'" +
-      " --peer 'hang=sh " + (peers / "hang.sh").string() + " {out}' 2>/dev/null";
+      std::string(TRACS_CLI) + " bench movingai --no-tracs --no-figures --time-limit 0.5" + " --map " +
+      (kData / "bench/tiny.map").string() + " --scens " + (kData / "bench/tiny.scen").string() +
+      " --n 2 --out " + out.string() + " --peer 'good=sh " + (peers / "copy_valid.sh").string() + " {out}'" +
+      " --peer 'bad=sh " + (peers / "write_invalid.sh").string() + " {out}'" + " --peer 'hang=sh " +
+      (peers / "hang.sh").string() + " {out}' 2>/dev/null";
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(s, 10.0);  // the hanging peer was cut at 0.5 s + 1 s grace, not left to sleep
 
   const CsvTable t = read_csv(out / "runs.csv");
-  for (const char* col : {"planner", "map", "scen", "n", "seed", "variant", "solved", "valid",
-                          "success_rate", "planning_ms", "graph_ms", "makespan", "flowtime",
-                          "lower_bound", "cell_visits", "contention_events", "peak_rss_mb",
-                          "time_limit_s", "status", "command"}) {
+  for (const char* col : {"planner",      "map",          "scen",        "n",
+                          "seed",         "variant",      "solved",      "valid",
+                          "success_rate", "planning_ms",  "graph_ms",    "makespan",
+                          "flowtime",     "lower_bound",  "cell_visits", "contention_events",
+                          "peak_rss_mb",  "time_limit_s", "status",      "command"}) {
     EXPECT_GE(t.column(col), 0) << col;
   }
   ASSERT_EQ(t.rows.size(), 3u);
@@ -144,11 +141,10 @@ TEST(BenchPeers, SeededInstancesAreWrittenForPeersAndReproducible) {
 
 TEST(BenchPeers, BudgetLadderStopsAtTheFirstFailure) {
   const fs::path out = fresh_dir("budget");
-  const std::string cmd = std::string(TRACS_CLI) +
-                          " bench budget --no-tracs --no-figures --budget 5 --start 1 --map " +
-                          (kData / "bench/tiny.map").string() + " --out " + out.string() +
-                          " --peer 'bad=sh " + (kData / "peers/write_invalid.sh").string() +
-                          " {out}' 2>/dev/null";
+  const std::string cmd =
+      std::string(TRACS_CLI) + " bench budget --no-tracs --no-figures --budget 5 --start 1 --map " +
+      (kData / "bench/tiny.map").string() + " --out " + out.string() + " --peer 'bad=sh " +
+      (kData / "peers/write_invalid.sh").string() + " {out}' 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const CsvTable t = read_csv(out / "runs.csv");
   ASSERT_EQ(t.rows.size(), 1u);  // N=1 failed, so N=2, 4, 8 were never tried

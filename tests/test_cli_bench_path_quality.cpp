@@ -41,9 +41,9 @@ TEST(CliBenchPathQuality, WritesPairsSummaryAndFigure) {
     ASSERT_EQ(f.size(), 6u);
     EXPECT_EQ(f[0], buckets[b]);
     EXPECT_EQ(f[1], "15");
-    EXPECT_GE(std::stod(f[4]), 1.0);                // p5: no route beats the grid optimum
-    EXPECT_LE(std::stod(f[4]), std::stod(f[3]));    // p5 <= median
-    EXPECT_LE(std::stod(f[3]), std::stod(f[5]));    // median <= p95
+    EXPECT_GE(std::stod(f[4]), 1.0);              // p5: no route beats the grid optimum
+    EXPECT_LE(std::stod(f[4]), std::stod(f[3]));  // p5 <= median
+    EXPECT_LE(std::stod(f[3]), std::stod(f[5]));  // median <= p95
   }
   const auto pairs = lines_of(out + "/pairs.csv");
   ASSERT_EQ(pairs.size(), 61u);
@@ -55,8 +55,7 @@ TEST(CliBenchPathQuality, WritesPairsSummaryAndFigure) {
   }
   const auto md = lines_of(out + "/summary.md");
   ASSERT_GE(md.size(), 8u);
-  EXPECT_NE(std::find(md.begin(), md.end(), "| bucket | count | mean | median | p5 | p95 |"),
-            md.end());
+  EXPECT_NE(std::find(md.begin(), md.end(), "| bucket | count | mean | median | p5 | p95 |"), md.end());
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
     std::ifstream png(out + "/path_quality.png", std::ios::binary);
     std::string magic(8, '\0');
@@ -67,8 +66,8 @@ TEST(CliBenchPathQuality, WritesPairsSummaryAndFigure) {
   // a missing interpreter only costs the PNG, with a warning).
   const std::string again = dir.path("b");
   ::setenv("TRACS_PYTHON", "/bin/false", 1);
-  const auto r2 = run_cli("bench path-quality --preset 81x125 --pairs 15 --seed 3 --threads 2 --out " +
-                    again);
+  const auto r2 =
+      run_cli("bench path-quality --preset 81x125 --pairs 15 --seed 3 --threads 2 --out " + again);
   ::unsetenv("TRACS_PYTHON");
   ASSERT_EQ(r2.code, 0) << r2.output;
   EXPECT_EQ(lines_of(again + "/pairs.csv"), pairs);
@@ -79,13 +78,15 @@ TEST(CliBenchPathQuality, RejectsBadArguments) {
   TempDir dir("path-quality-bad");
   EXPECT_EQ(run_cli("bench path-quality --pairs 5 --out " + dir.path("x")).code, 2);
   EXPECT_EQ(run_cli("bench path-quality --preset 81x125 --map " TRACS_TEST_DATA
-                    "/warehouse-10-20-10-2-1.map --out " + dir.path("x")).code, 2);
+                    "/warehouse-10-20-10-2-1.map --out " +
+                    dir.path("x"))
+                .code,
+            2);
   const auto r = run_cli("bench path-quality --preset nope --out " + dir.path("x"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown warehouse preset 'nope'"), std::string::npos) << r.output;
   EXPECT_EQ(run_cli("bench path-quality --map /nonexistent.map --out " + dir.path("x")).code, 2);
-  EXPECT_EQ(run_cli("bench path-quality --preset 81x125 --pairs 0 --out " + dir.path("x")).code,
-            2);
+  EXPECT_EQ(run_cli("bench path-quality --preset 81x125 --pairs 0 --out " + dir.path("x")).code, 2);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Randomly corrupted map, scen and plan files through the CLI (issue 6): every run ends with
 // exit 0, 1 or 2, never a crash, and within seconds (`timeout` turns a hang into exit 124).
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
@@ -29,11 +29,21 @@ std::string corrupt(std::string text, Rng& rng) {
     const std::size_t at = rng.below(text.size());
     const std::size_t len = 1 + rng.below(std::min<std::size_t>(64, text.size() - at));
     switch (rng.below(5)) {
-      case 0: text[at] = static_cast<char>(rng.below(256)); break;
-      case 1: text.erase(at, len); break;
-      case 2: text.insert(at, text.substr(at, len)); break;
-      case 3: text.resize(at); break;
-      default: text.insert(at, "99999999999999999999"); break;
+      case 0:
+        text[at] = static_cast<char>(rng.below(256));
+        break;
+      case 1:
+        text.erase(at, len);
+        break;
+      case 2:
+        text.insert(at, text.substr(at, len));
+        break;
+      case 3:
+        text.resize(at);
+        break;
+      default:
+        text.insert(at, "99999999999999999999");
+        break;
     }
   }
   return text;
@@ -63,7 +73,8 @@ TEST(CliCorruptedInputs, EveryRunEndsWithExitZeroOneOrTwo) {
       auto r = test::run_cli(validate, 20);
       input_errors += r.code == 2;
       EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2)
-          << "round " << round << " file " << which << ": exit " << r.code << "\n" << r.output;
+          << "round " << round << " file " << which << ": exit " << r.code << "\n"
+          << r.output;
       if (which < 2) {
         r = test::run_cli(fmt::format("plan --map {} --scen {} -N 20 --time-limit 10", map, scen), 20);
         EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2)

@@ -14,8 +14,8 @@ TEST(CliPlan, StayWritesTextAndJsonThatValidate) {
   test::TempDir dir("plan-stay");
   const std::string txt = dir.path("p.txt");
   const std::string js = dir.path("p.json");
-  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 60 -o " + txt +
-                               " --json " + js);
+  const auto r =
+      test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 60 -o " + txt + " --json " + js);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("solved"), std::string::npos);
   EXPECT_NE(r.output.find("planning_ms="), std::string::npos);

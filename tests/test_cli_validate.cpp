@@ -47,8 +47,8 @@ struct Case {
 
 TEST(CliValidate, EveryViolationClass) {
   const std::vector<Case> cases = {
-      {"valid", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(3,2),\n2:(2,0),(3,2),\n3:(3,0),(3,2),\n"),
-       0, "valid soc=4 makespan=3\n"},
+      {"valid", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(3,2),\n2:(2,0),(3,2),\n3:(3,0),(3,2),\n"), 0,
+       "valid soc=4 makespan=3\n"},
       {"unsolved", kScenA,
        "agents=2\nsolved=0\nsoc=0\nmakespan=0\nstarts=(0,0),(4,2),\ngoals=(3,0),(3,2),\nsolution=\n", 1,
        "  the file says solved=0\n  robot count: the plan has 0 paths, the instance 2 robots"},
@@ -59,8 +59,8 @@ TEST(CliValidate, EveryViolationClass) {
       {"wrong_start", kScenA,
        text_plan("0:(0,1),(4,2),\n1:(0,0),(3,2),\n2:(1,0),(3,2),\n3:(2,0),(3,2),\n4:(3,0),(3,2),\n"), 1,
        "wrong start: robot 0 starts at (0,1), its start is (0,0)"},
-      {"wrong_goal", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(4,2),\n2:(2,0),(4,2),\n3:(3,0),(4,2),\n"),
-       1, "wrong goal: robot 1 ends at (4,2) at step 3, its goal is (3,2)"},
+      {"wrong_goal", kScenA, text_plan("0:(0,0),(4,2),\n1:(1,0),(4,2),\n2:(2,0),(4,2),\n3:(3,0),(4,2),\n"), 1,
+       "wrong goal: robot 1 ends at (4,2) at step 3, its goal is (3,2)"},
       {"bad_move", kScenA, text_plan("0:(0,0),(4,2),\n1:(2,0),(3,2),\n2:(3,0),(3,2),\n"), 1,
        "bad move at step 1: robot 0 jumps from (0,0) to (2,0)"},
       {"blocked_cell", kScenA,
@@ -95,12 +95,12 @@ TEST(CliValidate, VariantFromJsonAndOverride) {
   const std::string map = dir.file("v.map", kMap);
   // r0 reaches (2,0) at step 2 and vanishes; r1 runs through (2,0) at step 4.
   const std::string s = dir.file("v.scen", scen({{0, 0, 2, 0}, {4, 0, 0, 0}}));
-  const std::string p = dir.file(
-      "v.json",
-      "{\"variant\":\"vanish\",\"map\":\"v.map\",\"agents\":[\n"
-      "{\"id\":0,\"start\":[0,0],\"goal\":[2,0],\"finish\":2,\"path\":[[0,0],[1,0],[2,0]]},\n"
-      "{\"id\":1,\"start\":[4,0],\"goal\":[0,0],\"finish\":6,"
-      "\"path\":[[4,0],[4,0],[4,0],[3,0],[2,0],[1,0],[0,0]]}],\"metrics\":{},\"params\":{}}\n");
+  const std::string p =
+      dir.file("v.json",
+               "{\"variant\":\"vanish\",\"map\":\"v.map\",\"agents\":[\n"
+               "{\"id\":0,\"start\":[0,0],\"goal\":[2,0],\"finish\":2,\"path\":[[0,0],[1,0],[2,0]]},\n"
+               "{\"id\":1,\"start\":[4,0],\"goal\":[0,0],\"finish\":6,"
+               "\"path\":[[4,0],[4,0],[4,0],[3,0],[2,0],[1,0],[0,0]]}],\"metrics\":{},\"params\":{}}\n");
   const std::string base = fmt::format("validate --map {} --scen {} -N 2 --solution {}", map, s, p);
   auto r = run_cli(base);
   EXPECT_EQ(r.code, 0) << r.output;
@@ -108,16 +108,17 @@ TEST(CliValidate, VariantFromJsonAndOverride) {
   r = run_cli(base + " --variant stay");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("invalid (stay plan, 2 robots)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("vertex conflict at step 4: robots 0 and 1 both at (2,0)"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vertex conflict at step 4: robots 0 and 1 both at (2,0)"), std::string::npos)
+      << r.output;
 }
 
 TEST(CliValidate, WrongHeaderClaimsAreWarnedAbout) {
   TempDir dir("validate-claims");
   const std::string map = dir.file("v.map", kMap);
   const std::string s = dir.file("v.scen", kScenA);
-  const std::string p = dir.file(
-      "p.txt", "agents=2\nsoc=99\nmakespan=3\nstarts=(0,0),(4,1),\ngoals=(3,0),(3,2),\nsolution=\n"
+  const std::string p =
+      dir.file("p.txt",
+               "agents=2\nsoc=99\nmakespan=3\nstarts=(0,0),(4,1),\ngoals=(3,0),(3,2),\nsolution=\n"
                "0:(0,0),(4,2),\n1:(1,0),(3,2),\n2:(2,0),(3,2),\n3:(3,0),(3,2),\n");
   const auto r = run_cli(fmt::format("validate --map {} --scen {} -N 2 --solution {}", map, s, p));
   EXPECT_EQ(r.code, 0) << r.output;
@@ -174,8 +175,8 @@ TEST(CliValidate, RealMultiRobotPlanMatchesItsHeader) {
   EXPECT_EQ(report.soc, *f.soc);
   EXPECT_EQ(report.makespan, *f.makespan);
 
-  const auto r = run_cli(fmt::format("validate --map {} --scen {} -N {} --solution {}", kWhMap,
-                                     kWhScen, *f.agents, kWhPlan));
+  const auto r = run_cli(
+      fmt::format("validate --map {} --scen {} -N {} --solution {}", kWhMap, kWhScen, *f.agents, kWhPlan));
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output, fmt::format("valid soc={} makespan={}\n", *f.soc, *f.makespan));
 }
@@ -193,11 +194,10 @@ TEST(CliValidate, CorruptedRealPlanIsRejected) {
   s.replace(first_end, second_end - first_end, r0);
   TempDir dir("validate-corrupt");
   const std::string plan = dir.file("plan.txt", s);
-  const auto r = run_cli(fmt::format("validate --map {} --scen {} -N 50 --solution {}", kWhMap,
-                                     kWhScen, plan));
+  const auto r =
+      run_cli(fmt::format("validate --map {} --scen {} -N 50 --solution {}", kWhMap, kWhScen, plan));
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("vertex conflict at step 5: robots 0 and 1 both at " +
-                          r0.substr(0, r0.size() - 1)),
+  EXPECT_NE(r.output.find("vertex conflict at step 5: robots 0 and 1 both at " + r0.substr(0, r0.size() - 1)),
             std::string::npos)
       << r.output;
 }

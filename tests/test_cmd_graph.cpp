@@ -65,9 +65,7 @@ TEST(CmdGraph, JsonMatchesLibraryAndPngIsWritten) {
 TEST(CmdGraph, BadInputExitsTwoAndWritesNothing) {
   const fs::path dir = temp_dir("bad");
   std::ofstream(dir / "bad.map") << "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n";
-  EXPECT_EQ(run("graph --map " + (dir / "bad.map").string() + " --json " +
-                (dir / "g.json").string()),
-            2);
+  EXPECT_EQ(run("graph --map " + (dir / "bad.map").string() + " --json " + (dir / "g.json").string()), 2);
   EXPECT_FALSE(fs::exists(dir / "g.json"));
   EXPECT_EQ(run("graph --map " + (dir / "missing.map").string()), 2);
   EXPECT_EQ(run("graph"), 2);

@@ -2,14 +2,14 @@
 #include <gtest/gtest.h>
 
 #include "scheduler_test_util.hpp"
-#include "trap_maps.hpp"
 #include "tracs/edge_scheduler.hpp"
+#include "trap_maps.hpp"
 
 namespace tracs {
 namespace {
 
-using testutil::at;
 using testutil::aisles;
+using testutil::at;
 using testutil::lane;
 using testutil::lane_crossing;
 using testutil::Ring;
@@ -126,8 +126,7 @@ TEST(EdgeSchedulerTraps, StepLimitStopsTheRun) {
   inst.starts = {ring.cells[0]};
   inst.goals = {ring.cells[10]};
   EdgeScheduler sched(ring.graph, SchedulerOptions{});
-  const ScheduleResult res =
-      sched.run(inst, testutil::shortest_routes(ring.graph, inst), Termination(0, 4));
+  const ScheduleResult res = sched.run(inst, testutil::shortest_routes(ring.graph, inst), Termination(0, 4));
   EXPECT_EQ(res.status, PlanStatus::kStepLimit);
   EXPECT_EQ(res.solution.paths[0].size(), 5u);  // steps 0..4 executed, a valid prefix
   EXPECT_NE(res.message.find("step 4"), std::string::npos) << res.message;

@@ -17,7 +17,8 @@ namespace {
 
 std::vector<std::filesystem::path> inputs(const char* parser) {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(TRACS_TEST_DATA) + "/fuzz/" + parser)) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(TRACS_TEST_DATA) + "/fuzz/" + parser)) {
     files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());

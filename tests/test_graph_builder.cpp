@@ -40,19 +40,23 @@ int same_direction_neighbours(const Grid& grid, const std::vector<Aisle>& aisles
 }
 
 TEST(GraphBuilder, TinyWarehouseExactMask) {
+  // clang-format off
   const Grid g = grid_of({".......",
                           ".@@.@@.",
                           ".......",
                           ".@@.@@.",
                           "......."});
+  // clang-format on
   const BuiltGraph b = build_routing_graph(g);
   // Rows: top east, then counted from the bottom: bottom west, middle west. Columns: left
   // north, right south, middle south. The boundary circles clockwise.
+  // clang-format off
   const std::vector<std::string> expected = {"1115114",
                                              "8004004",
                                              "8226226",
                                              "8004004",
                                              "8222222"};
+  // clang-format on
   EXPECT_EQ(mask_rows(b.graph), expected);
   EXPECT_TRUE(b.report.strongly_connected);
   EXPECT_EQ(b.report.components, 1);
@@ -63,6 +67,7 @@ TEST(GraphBuilder, TinyWarehouseExactMask) {
 }
 
 TEST(GraphBuilder, DeadEndStubAndLoneCorridorStayTwoWay) {
+  // clang-format off
   const Grid g = grid_of({".....@@@@@.....",
                           ".....@@@@@.....",
                           "...............",
@@ -71,6 +76,7 @@ TEST(GraphBuilder, DeadEndStubAndLoneCorridorStayTwoWay) {
                           "@.@@@@@@@@@@@@@",
                           "@.@@@@@@@@@@@@@",
                           "@.@@@@@@@@@@@@@"});
+  // clang-format on
   const BuiltGraph b = build_routing_graph(g);
   const RoutingGraph& rg = b.graph;
   for (int x = 5; x <= 9; ++x) EXPECT_TRUE(rg.is_two_way(g.cell({x, 2}))) << x;  // corridor
@@ -93,6 +99,7 @@ TEST(GraphBuilder, DeadEndStubAndLoneCorridorStayTwoWay) {
 }
 
 TEST(GraphBuilder, ParallelAislesAlternate) {
+  // clang-format off
   const Grid g = grid_of({"..........",
                           ".@@@@@@@@.",
                           "..........",
@@ -100,6 +107,7 @@ TEST(GraphBuilder, ParallelAislesAlternate) {
                           "..........",
                           ".@@@@@@@@.",
                           ".........."});
+  // clang-format on
   const BuiltGraph b = build_routing_graph(g);
   std::vector<Move> dirs;  // horizontal aisles top to bottom
   for (int y = 0; y < g.height(); y += 2) {
@@ -118,6 +126,7 @@ TEST(GraphBuilder, ParallelAislesAlternate) {
 }
 
 TEST(GraphBuilder, OddAisleCountHasOneSameDirectionPair) {
+  // clang-format off
   const Grid g = grid_of({"..........",
                           ".@@@@@@@@.",
                           "..........",
@@ -127,6 +136,7 @@ TEST(GraphBuilder, OddAisleCountHasOneSameDirectionPair) {
                           "..........",
                           ".@@@@@@@@.",
                           ".........."});
+  // clang-format on
   const BuiltGraph b = build_routing_graph(g);
   EXPECT_EQ(same_direction_neighbours(g, b.aisles), 1);
   EXPECT_EQ(b.report.two_way_cells, 0);
@@ -135,12 +145,14 @@ TEST(GraphBuilder, OddAisleCountHasOneSameDirectionPair) {
 }
 
 TEST(GraphBuilder, MultiLaneAisleLanesAreOneWayAndOpposite) {
+  // clang-format off
   const Grid g = grid_of({"............",
                           ".@@@@@@@@@@.",
                           "............",
                           "............",
                           ".@@@@@@@@@@.",
                           "............"});
+  // clang-format on
   const BuiltGraph b = build_routing_graph(g);
   const Aisle* lane[2] = {nullptr, nullptr};
   for (const Aisle& a : b.aisles) {
@@ -159,25 +171,17 @@ TEST(GraphBuilder, MultiLaneAisleLanesAreOneWayAndOpposite) {
 
 TEST(GraphBuilder, IrregularShelvesAndPillars) {
   const std::vector<std::vector<std::string>> maps = {
-      {"..................",
-       ".@@@@.@@@@@@.@@@..",
-       "..................",
-       "..@@@@@@.@@.@@@@@.",
-       "..................",
-       ".@@@.@@@@@@@@.@@..",
-       ".................."},
-      {"............",
-       "..@.....@...",
-       "............",
-       ".....@......",
-       "............",
-       "..@.....@...",
+      {"..................", ".@@@@.@@@@@@.@@@..", "..................", "..@@@@@@.@@.@@@@@.",
+       "..................", ".@@@.@@@@@@@@.@@..", ".................."},
+      {"............", "..@.....@...", "............", ".....@......", "............", "..@.....@...",
        "............"},
       // A two-lane dead-end pocket off an open room: one-way with a U-turn, not two-way.
+      // clang-format off
       {"....@@@@@@",
        "..........",
        "..........",
        "....@@@@@@"}};
+  // clang-format on
   for (const auto& rows : maps) {
     const Grid g = grid_of(rows);
     const BuiltGraph b = build_routing_graph(g);
@@ -190,12 +194,14 @@ TEST(GraphBuilder, IrregularShelvesAndPillars) {
 TEST(GraphBuilder, CornerRuleAvoidsTrapsAtInsideCorners) {
   // The pillar at (4,3) makes (3,3) an inside corner: its row lane ends there and its column
   // lane starts there. Alternation alone lets both enter (a trap); the corner rule does not.
+  // clang-format off
   const Grid g = grid_of({"..........",
                           "..........",
                           ".@@@.@@@..",
                           "....@.....",
                           "..........",
                           ".........."});
+  // clang-format on
   GraphOptions raw;
   raw.repair = false;
   raw.corner_rule = false;
@@ -213,6 +219,7 @@ TEST(GraphBuilder, RepairReversesCornerGroupsBeforeAddingTwoWay) {
   // A two-lane pocket (rows 5-6, x 4..9) entered only from the west on row 5 and left only to
   // the east on row 6 (or the reverse): both lanes must run the same way, against the
   // alternation.
+  // clang-format off
   const Grid g = grid_of({"@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
                           "@..........................@",
                           "@..........................@",
@@ -225,6 +232,7 @@ TEST(GraphBuilder, RepairReversesCornerGroupsBeforeAddingTwoWay) {
                           "@..........................@",
                           "@..........................@",
                           "@@@@@@@@@@@@@@@@@@@@@@@@@@@@"});
+  // clang-format on
   GraphOptions raw;
   raw.repair = false;
   const BuiltGraph before = build_routing_graph(g, raw);

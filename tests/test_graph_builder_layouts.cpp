@@ -46,7 +46,8 @@ Grid random_warehouse(Rng& r) {
   if (transpose) {
     std::vector<std::uint8_t> t(f.size());
     for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) t[static_cast<std::size_t>(x * h + y)] = f[static_cast<std::size_t>(y * w + x)];
+      for (int x = 0; x < w; ++x)
+        t[static_cast<std::size_t>(x * h + y)] = f[static_cast<std::size_t>(y * w + x)];
     }
     std::swap(w, h);
     f = std::move(t);
@@ -65,8 +66,7 @@ TEST(GraphBuilderLayouts, StronglyConnectedWithoutExtraTwoWayCells) {
     // Only bridges (wall pockets, stubs) are two-way: the repair never needed more.
     GraphOptions raw;
     raw.repair = false;
-    EXPECT_EQ(b.report.two_way_cells, build_routing_graph(g, raw).report.two_way_cells)
-        << "layout " << i;
+    EXPECT_EQ(b.report.two_way_cells, build_routing_graph(g, raw).report.two_way_cells) << "layout " << i;
     EXPECT_EQ(b.report.two_way_repairs, 0) << "layout " << i;
     repaired += !b.report.repaired_cells.empty();
   }

@@ -25,7 +25,7 @@ TEST(Grid, CoordinatesAreColumnRow) {
   EXPECT_EQ(g.cell(Point{2, 1}), 5);
   EXPECT_EQ(g.point(5), (Point{2, 1}));
   EXPECT_EQ(g.step(0, kEast), 1);
-  EXPECT_EQ(g.step(1, kEast), kNoCell);  // blocked
+  EXPECT_EQ(g.step(1, kEast), kNoCell);   // blocked
   EXPECT_EQ(g.step(0, kNorth), kNoCell);  // outside
   EXPECT_EQ(g.move_between(1, 4), kSouth);
 }

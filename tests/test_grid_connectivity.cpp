@@ -11,9 +11,11 @@ using testing::grid_of;
 
 TEST(GridConnectivity, BridgesOfRingWithTail) {
   // A 3x3 ring around a pillar, with a two-cell tail off its right side.
+  // clang-format off
   const Grid g = grid_of({"...@@",
                           ".@...",
                           "...@@"});
+  // clang-format on
   const std::vector<std::uint8_t> b = bridge_moves(g);
   EXPECT_EQ(b[g.cell({2, 1})], kEast);
   EXPECT_EQ(b[g.cell({3, 1})], kEast | kWest);

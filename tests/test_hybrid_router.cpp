@@ -3,11 +3,10 @@
 // validity of every route, thread-count independence, and the cache.
 #include <gtest/gtest.h>
 
-#include "test_maps.hpp"
-
 #include <deque>
 #include <sstream>
 
+#include "test_maps.hpp"
 #include "toy_orientation.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/graph_route_cache.hpp"
@@ -18,7 +17,6 @@
 
 namespace tracs {
 namespace {
-
 
 // Shortest distances over allowed moves (the optimum the router must match).
 std::vector<int> directed_bfs(const RoutingGraph& g, Cell s) {
@@ -59,9 +57,17 @@ RoutingGraph ring_with_stub() {
   const Grid g = testing::grid_of_lines("....\n.@..\n....\n");
   std::vector<std::uint8_t> m(g.size(), 0);
   auto at = [&](int x, int y) -> std::uint8_t& { return m[g.cell({x, y})]; };
-  at(0, 0) = kEast; at(1, 0) = kEast; at(2, 0) = kSouth | kEast;
-  at(2, 1) = kSouth; at(2, 2) = kWest; at(1, 2) = kWest; at(0, 2) = kNorth; at(0, 1) = kNorth;
-  at(3, 0) = kWest | kSouth; at(3, 1) = kNorth | kSouth; at(3, 2) = kNorth;
+  at(0, 0) = kEast;
+  at(1, 0) = kEast;
+  at(2, 0) = kSouth | kEast;
+  at(2, 1) = kSouth;
+  at(2, 2) = kWest;
+  at(1, 2) = kWest;
+  at(0, 2) = kNorth;
+  at(0, 1) = kNorth;
+  at(3, 0) = kWest | kSouth;
+  at(3, 1) = kNorth | kSouth;
+  at(3, 2) = kNorth;
   return RoutingGraph::from_moves(g, m);
 }
 
@@ -89,12 +95,11 @@ TEST(HybridRouter, ExactRouteAroundRing) {
     EXPECT_EQ(router.route(g.cell({1, 0}), g.cell({0, 0})),
               cells(g, {{1, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}, {0, 0}}));
     // From the stub's dead end: up the two-way stub, onto the ring, round to (1,0).
-    EXPECT_EQ(router.route(g.cell({3, 2}), g.cell({1, 0})),
-              cells(g, {{3, 2}, {3, 1}, {3, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1},
-                        {0, 0}, {1, 0}}));
+    EXPECT_EQ(
+        router.route(g.cell({3, 2}), g.cell({1, 0})),
+        cells(g, {{3, 2}, {3, 1}, {3, 0}, {2, 0}, {2, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}, {0, 0}, {1, 0}}));
     // Direct along the ring, no junction on the way.
-    EXPECT_EQ(router.route(g.cell({2, 1}), g.cell({0, 2})),
-              cells(g, {{2, 1}, {2, 2}, {1, 2}, {0, 2}}));
+    EXPECT_EQ(router.route(g.cell({2, 1}), g.cell({0, 2})), cells(g, {{2, 1}, {2, 2}, {1, 2}, {0, 2}}));
     EXPECT_EQ(router.route(g.cell({1, 2}), g.cell({1, 2})), cells(g, {{1, 2}}));
   }
 }
@@ -182,8 +187,7 @@ TEST(HybridRouter, TableMatchesGraphAStar) {
   for (std::size_t a = 0; a < js.size(); ++a) {
     for (std::size_t b = 0; b < js.size(); ++b) {
       const GraphRoute r = graph_astar(rg, js[a], js[b], scratch, expansions);
-      ASSERT_EQ(table->distance(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b)),
-                r.cost);
+      ASSERT_EQ(table->distance(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b)), r.cost);
     }
   }
 }

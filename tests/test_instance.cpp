@@ -35,8 +35,8 @@ std::string instance_error(const std::string& rows, std::size_t n) {
 }
 
 std::string row(int sx, int sy, int gx, int gy, int w = 4, int h = 3) {
-  return "0\tg.map\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" + std::to_string(sx) +
-         "\t" + std::to_string(sy) + "\t" + std::to_string(gx) + "\t" + std::to_string(gy) + "\t0\n";
+  return "0\tg.map\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" + std::to_string(sx) + "\t" +
+         std::to_string(sy) + "\t" + std::to_string(gx) + "\t" + std::to_string(gy) + "\t0\n";
 }
 
 TEST(Instance, FirstNRowsAreTheRobots) {
@@ -77,8 +77,7 @@ TEST(Instance, MoreRobotsThanRows) {
 }
 
 TEST(Instance, ScenForAnotherMapSize) {
-  EXPECT_EQ(instance_error(row(0, 0, 3, 2, 5, 3), 1),
-            "s.scen:2: row is for a 5x3 map but the map is 4x3");
+  EXPECT_EQ(instance_error(row(0, 0, 3, 2, 5, 3), 1), "s.scen:2: row is for a 5x3 map but the map is 4x3");
 }
 
 TEST(Instance, UnreachableGoal) {

@@ -7,11 +7,11 @@
 #include <thread>
 
 #include "scheduler_test_util.hpp"
-#include "trap_maps.hpp"
 #include "tracs/goal_distances.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/planner.hpp"
 #include "tracs/validator.hpp"
+#include "trap_maps.hpp"
 
 namespace tracs {
 namespace {

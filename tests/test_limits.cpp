@@ -2,12 +2,11 @@
 // phase, peak memory is reported, and the metrics' distance search agrees with BFS.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_run.hpp"
@@ -61,13 +60,10 @@ TEST(Limits, ScenCoordinatesBeyondIntAreInputErrors) {
     std::istringstream in("version 1\n" + row + "\n");
     return input_error_of([&] { make_instance(grid, parse_scen(in, "s.scen"), 1); });
   };
-  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t99999999999\t1\t1").find("s.scen:2: field 'gx'"),
-            std::string::npos);
+  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t99999999999\t1\t1").find("s.scen:2: field 'gx'"), std::string::npos);
   EXPECT_NE(scen("0\tm.map\t2\t2\t-2147483649\t0\t1\t1\t1").find("field 'sx'"), std::string::npos);
-  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t2147483647\t1\t1").find("outside the 2x2 map"),
-            std::string::npos);
-  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t1\t1\t1e400").find("'optimal' is not a number"),
-            std::string::npos);
+  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t2147483647\t1\t1").find("outside the 2x2 map"), std::string::npos);
+  EXPECT_NE(scen("0\tm.map\t2\t2\t0\t0\t1\t1\t1e400").find("'optimal' is not a number"), std::string::npos);
 }
 
 TEST(Limits, PlanCoordinatesAndStepsBeyondIntAreInputErrors) {
@@ -98,8 +94,7 @@ TEST(Limits, OverflowingCliNumbersExitTwoWithTheOptionNamed) {
       {plan + "-k 99999999999", "-k"},
       {plan + "--headway 99999999999", "--headway"},
       {plan + "--threads 99999999999", "--threads"},
-      {"generate scen --map " + kMap + " -n 5 --seed 99999999999999999999999 -o /dev/null",
-       "--seed"},
+      {"generate scen --map " + kMap + " -n 5 --seed 99999999999999999999999 -o /dev/null", "--seed"},
   };
   for (const auto& [args, named] : cases) {
     const auto r = test::run_cli(args);
@@ -118,8 +113,7 @@ TEST(Limits, HugeOrOddTimeLimitsMeanNoDeadline) {
   const Termination past(1.0, 0, Termination::Clock::now() - std::chrono::seconds(2));
   EXPECT_TRUE(past.time_up());
   EXPECT_EQ(past.check(0), PlanStatus::kTimeLimit);
-  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen +
-                               " -N 5 --time-limit 1e300");
+  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 5 --time-limit 1e300");
   EXPECT_EQ(r.code, 0) << r.output;
 }
 
@@ -176,8 +170,10 @@ TEST(Limits, ThreadedRoutingStopsAtTheDeadline) {
 TEST(Limits, CliTimeLimitEndsWithExitOneAndAStatusLine) {
   test::TempDir dir("limits-tl");
   const std::string js = dir.path("p.json");
-  const auto r = test::run_cli("plan --map " + kMap + " --random 300 --seed 2 --time-limit 0.000001"
-                               " --json " + js);
+  const auto r = test::run_cli("plan --map " + kMap +
+                               " --random 300 --seed 2 --time-limit 0.000001"
+                               " --json " +
+                               js);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("not solved (time_limit)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("s passed during"), std::string::npos) << r.output;

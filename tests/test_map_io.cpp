@@ -80,8 +80,7 @@ TEST(MapIo, ExtraRows) {
 TEST(MapIo, UnknownCharacter) {
   EXPECT_EQ(map_error(kHeader + "...\n.x.\n"), "m.map:6: unknown map character 'x' at column 2");
   EXPECT_EQ(map_error(kHeader + ". .\n...\n"), "m.map:5: unknown map character ' ' at column 2");
-  EXPECT_EQ(map_error(kHeader + "..\x01\n...\n"),
-            "m.map:5: unknown map character '\\x01' at column 3");
+  EXPECT_EQ(map_error(kHeader + "..\x01\n...\n"), "m.map:5: unknown map character '\\x01' at column 3");
 }
 
 TEST(MapIo, CrlfAndTrailingBlanksAccepted) {

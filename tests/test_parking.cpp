@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "scheduler_test_util.hpp"
-#include "trap_maps.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
@@ -17,6 +16,7 @@
 #include "tracs/parking_pibt.hpp"
 #include "tracs/scen_io.hpp"
 #include "tracs/validator.hpp"
+#include "trap_maps.hpp"
 
 namespace tracs {
 namespace {
@@ -116,7 +116,8 @@ TEST(SafeParking, ReservationKeepsFollowersOutOfTheShadowSoTheRobotParksAtOnce) 
   EXPECT_FALSE(left) << "robot 0 was pushed off its goal";
   for (std::size_t i = 1; i < inst.size(); ++i) {
     for (int x = 1; x <= 3; ++x) {
-      for (Cell c : reserved.plan.paths[i]) EXPECT_NE(c, at(grid, x, 2)) << "robot " << i << " entered the shadow";
+      for (Cell c : reserved.plan.paths[i])
+        EXPECT_NE(c, at(grid, x, 2)) << "robot " << i << " entered the shadow";
     }
   }
   // Without reservations the followers come in behind it, and it must drive on and come back.
@@ -177,8 +178,10 @@ TEST(SafeParking, StallsAsNoProgressWhenTheOrderCannotBeReached) {
   EXPECT_LE(res.report.steps, 4 * (o.stall_steps + 1));  // at most n + 1 stalls
   // The report names who is left and what holds them: robot 2 on its goal (4,1) would cut
   // the ring, and robot 0's goal with it.
-  EXPECT_NE(res.report.stall.find("of the 3 left, 2 stand on their goals"), std::string::npos) << res.report.stall;
-  EXPECT_NE(res.report.stall.find("robot 2 on its goal (4,1) would cut off robot 0's goal (1,0)"), std::string::npos)
+  EXPECT_NE(res.report.stall.find("of the 3 left, 2 stand on their goals"), std::string::npos)
+      << res.report.stall;
+  EXPECT_NE(res.report.stall.find("robot 2 on its goal (4,1) would cut off robot 0's goal (1,0)"),
+            std::string::npos)
       << res.report.stall;
   EXPECT_NE(res.report.stall.find("not moved since step"), std::string::npos) << res.report.stall;
 }
@@ -205,8 +208,8 @@ TEST(SafeParking, LimitsGiveTheirStatusAndAValidPrefix) {
 // warehouse-10-20-10-2-1 (tests/data) with its random-1 scen: valid and the same for a seed.
 TEST(SafeParking, WarehouseRunIsValidAndDeterministic) {
   const Grid grid = read_map(std::string(TRACS_TEST_DATA) + "/warehouse-10-20-10-2-1.map");
-  const Instance inst =
-      make_instance(grid, read_scen(std::string(TRACS_TEST_DATA) + "/warehouse-10-20-10-2-1-random-1.scen"), 300);
+  const Instance inst = make_instance(
+      grid, read_scen(std::string(TRACS_TEST_DATA) + "/warehouse-10-20-10-2-1-random-1.scen"), 300);
   const BuiltGraph built = build_routing_graph(grid);
   const Parked a = park(built.graph, inst);
   const Parked b = park(built.graph, inst);

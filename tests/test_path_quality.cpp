@@ -70,8 +70,7 @@ TEST(PathQuality, SummaryOverRoutedPairs) {
   const Grid g = read_map(TRACS_TEST_DATA "/warehouse-10-20-10-2-1.map");
   const RoutingGraph rg = test::toy_oriented_graph(g);
   HybridRouter router(rg, {.use_table = false});
-  const auto report =
-      measure_path_quality(router, sample_path_quality_pairs(g, {.pairs_per_bucket = 20}));
+  const auto report = measure_path_quality(router, sample_path_quality_pairs(g, {.pairs_per_bucket = 20}));
   ASSERT_EQ(report.buckets.size(), 4u);
   for (std::size_t b = 0; b < 4; ++b) {
     const BucketSummary& s = report.buckets[b];

@@ -46,9 +46,8 @@ TEST(SchedulerProperty, RandomWarehousesGiveValidPlans) {
     ++runs;
     const bool ok = res.status == PlanStatus::kSolved;
     solved += ok;
-    SCOPED_TRACE(::testing::Message() << "trial " << trial << " " << grid.width() << "x"
-                                      << grid.height() << " n=" << n << " "
-                                      << to_string(opt.variant) << " rho=" << opt.rho
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << " " << grid.width() << "x" << grid.height()
+                                      << " n=" << n << " " << to_string(opt.variant) << " rho=" << opt.rho
                                       << " headway=" << opt.headway << " k=" << opt.router.k);
     const auto errors = testutil::check_plan(bg.graph, inst, res.solution, ok);
     EXPECT_TRUE(errors.empty()) << errors.front();

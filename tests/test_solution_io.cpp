@@ -57,8 +57,8 @@ TEST(SolutionIo, ReadsLacam3Output) {
   EXPECT_EQ(f.solution.variant, Variant::kStay);
   ASSERT_EQ(f.solution.paths.size(), 2u);
   EXPECT_EQ(f.solution.paths[0], (std::vector<Cell>{0, 1, 2, 3}));
-  EXPECT_EQ(f.solution.paths[1], (std::vector<Cell>{g.cell({3, 2}), g.cell({2, 2}), g.cell({2, 2}),
-                                                    g.cell({2, 2})}));
+  EXPECT_EQ(f.solution.paths[1],
+            (std::vector<Cell>{g.cell({3, 2}), g.cell({2, 2}), g.cell({2, 2}), g.cell({2, 2})}));
 }
 
 TEST(SolutionIo, CrlfBlanksAndMissingFinalCommaAccepted) {
@@ -106,18 +106,15 @@ TEST(SolutionIo, TextErrors) {
   EXPECT_EQ(error_of("agents=-1\nsolution=\n"),
             "p.txt:1: 'agents=' expects a non-negative integer, got '-1'");
   EXPECT_EQ(error_of("solved=yes\nsolution=\n"), "p.txt:1: 'solved=' expects 0 or 1, got 'yes'");
-  EXPECT_EQ(error_of("comp_time=fast\nsolution=\n"),
-            "p.txt:1: 'comp_time=' expects a number, got 'fast'");
+  EXPECT_EQ(error_of("comp_time=fast\nsolution=\n"), "p.txt:1: 'comp_time=' expects a number, got 'fast'");
   EXPECT_EQ(error_of("starts=(0,0),(1\nsolution=\n"), "p.txt:1: expected ',' at 'end of line'");
   EXPECT_EQ(error_of("agents=1\nsolved=1\n"), "p.txt:2: no 'solution=' line: the file holds no plan");
   EXPECT_EQ(error_of("\n\nsolution=\n0:(0,0),\n1:(0,0)x\n"), "p.txt:5: expected '(' at 'x'");
   EXPECT_EQ(error_of("solution=\n0(0,0),\n"), "p.txt:2: expected ':' at '(0,0),'");
   EXPECT_EQ(error_of("solution=\nx:(0,0),\n"), "p.txt:2: expected an integer at 'x:(0,0),'");
   EXPECT_EQ(error_of("solution=\n0:(0,0),\n1:(1,0),\n1:(2,0),\n"), "p.txt:4: step 1 comes after step 1");
-  EXPECT_EQ(error_of("solution=\n0:(0,0),\n1:(4,0),\n"),
-            "p.txt:3: robot 0 at (4,0) is outside the 4x3 map");
-  EXPECT_EQ(error_of("solution=\n0:(0,0),(0,-1),\n"),
-            "p.txt:2: robot 1 at (0,-1) is outside the 4x3 map");
+  EXPECT_EQ(error_of("solution=\n0:(0,0),\n1:(4,0),\n"), "p.txt:3: robot 0 at (4,0) is outside the 4x3 map");
+  EXPECT_EQ(error_of("solution=\n0:(0,0),(0,-1),\n"), "p.txt:2: robot 1 at (0,-1) is outside the 4x3 map");
   EXPECT_EQ(error_of("solution=\n0:(0,0),\n999999:(0,0),\n"),
             "p.txt:3: step 999999 jumps too far after step 0");
 }
@@ -139,8 +136,9 @@ TEST(SolutionIo, WriteTextPadsWithGoalsAndTrimsTrailingWaits) {
   const Grid g = grid();
   Solution s;
   // Robot 0 ends at step 3; robot 1 arrives at step 1 and its trailing waits are redundant.
-  s.paths = {{0, 1, 2, 3}, {g.cell({3, 2}), g.cell({2, 2}), g.cell({2, 2}), g.cell({2, 2}),
-                            g.cell({2, 2}), g.cell({2, 2})}};
+  s.paths = {
+      {0, 1, 2, 3},
+      {g.cell({3, 2}), g.cell({2, 2}), g.cell({2, 2}), g.cell({2, 2}), g.cell({2, 2}), g.cell({2, 2})}};
   std::ostringstream out;
   SolutionMeta meta;
   meta.map_file = "g.map";
@@ -230,8 +228,8 @@ TEST(SolutionIo, JsonVanishKeepsWholePaths) {
 }
 
 TEST(SolutionIo, JsonAgentsInAnyOrderAndHoles) {
-  const SolutionFile f = parse(
-      "{\"agents\":[{\"id\":1,\"path\":[[3,0]]},\n{\"id\":0,\"path\":[[0,0],null,[2,0]]}]}");
+  const SolutionFile f =
+      parse("{\"agents\":[{\"id\":1,\"path\":[[3,0]]},\n{\"id\":0,\"path\":[[0,0],null,[2,0]]}]}");
   EXPECT_FALSE(f.variant_given);
   EXPECT_EQ(f.solution.variant, Variant::kStay);
   EXPECT_EQ(f.solution.paths[0], (std::vector<Cell>{0, kNoCell, 2}));

@@ -50,9 +50,9 @@ class ValidatorTest : public ::testing::Test {
 
 TEST_F(ValidatorTest, ValidPlanAndLacam3Costs) {
   Solution s;
-  s.paths = {path({{0, 0}, {1, 0}, {2, 0}, {3, 0}}),            // arrives at 3
-             path({{4, 2}, {3, 2}, {3, 2}}),                    // arrives at 1, then waits
-             path({{0, 2}, {0, 2}})};                            // starts on its goal: cost 0
+  s.paths = {path({{0, 0}, {1, 0}, {2, 0}, {3, 0}}),  // arrives at 3
+             path({{4, 2}, {3, 2}, {3, 2}}),          // arrives at 1, then waits
+             path({{0, 2}, {0, 2}})};                 // starts on its goal: cost 0
   const auto r = check(s);
   EXPECT_TRUE(r.valid) << r.violations.front().describe();
   EXPECT_EQ(r.soc, 4);
@@ -114,8 +114,7 @@ TEST_F(ValidatorTest, WrongStartAndWrongGoal) {
   const auto r = validate_solution(g, inst, s);
   ASSERT_EQ(kinds(r), "wrong_start;wrong_goal;");
   EXPECT_EQ(r.violations[0].describe(), "wrong start: robot 0 starts at (0,0), its start is (0,1)");
-  EXPECT_EQ(r.violations[1].describe(),
-            "wrong goal: robot 1 ends at (4,1) at step 1, its goal is (4,0)");
+  EXPECT_EQ(r.violations[1].describe(), "wrong goal: robot 1 ends at (4,1) at step 1, its goal is (4,0)");
 }
 
 TEST_F(ValidatorTest, BadMove) {
@@ -177,8 +176,7 @@ TEST_F(ValidatorTest, SwapConflict) {
   const auto r = check(s);
   ASSERT_EQ(kinds(r), "swap_conflict;");
   EXPECT_EQ(r.violations[0].step, 2);
-  EXPECT_EQ(r.violations[0].describe(),
-            "swap conflict at step 2: robots 0 and 1 swap (3,2) and (4,2)");
+  EXPECT_EQ(r.violations[0].describe(), "swap conflict at step 2: robots 0 and 1 swap (3,2) and (4,2)");
   // The same exchange in the other robot order is found once too.
   std::swap(s.paths[0], s.paths[1]);
   EXPECT_EQ(kinds(check(s)), "swap_conflict;");
@@ -205,8 +203,7 @@ TEST_F(ValidatorTest, StopsAtMaxViolations) {
   EXPECT_EQ(validate_solution(g, inst, copy, opt).violations.size(), 3u);
   opt.max_violations = 0;
   // Five jumps, robot 1 also lands on... (1,2) which is free: five bad moves.
-  EXPECT_EQ(kinds(validate_solution(g, inst, copy, opt)),
-            "bad_move;bad_move;bad_move;bad_move;bad_move;");
+  EXPECT_EQ(kinds(validate_solution(g, inst, copy, opt)), "bad_move;bad_move;bad_move;bad_move;bad_move;");
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ std::size_t expected_free(const WarehouseLayout& l) {
   const std::size_t w = static_cast<std::size_t>(l.width());
   const std::size_t h = static_cast<std::size_t>(l.height());
   const std::size_t wall = l.wall ? 2 * w + 2 * h - 4 : 0;
-  const std::size_t shelves = static_cast<std::size_t>(l.block_rows) * l.block_cols * l.shelf_length * l.shelf_depth;
+  const std::size_t shelves =
+      static_cast<std::size_t>(l.block_rows) * l.block_cols * l.shelf_length * l.shelf_depth;
   return w * h - wall - shelves;
 }
 
@@ -86,8 +87,7 @@ TEST(WarehouseGenerator, BadInputIsRejected) {
     warehouse_preset("100x100");
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "unknown warehouse preset '100x100' (valid: 81x125, 207x457, 307x927)");
+    EXPECT_EQ(std::string(e.what()), "unknown warehouse preset '100x100' (valid: 81x125, 207x457, 307x927)");
   }
   WarehouseLayout l;
   l.aisle_width = 0;
@@ -154,7 +154,8 @@ TEST(CliGenerate, BadInputWritesNothing) {
   auto r = run_cli("generate warehouse --preset 9x9 -o " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("unknown warehouse preset '9x9' (valid: 81x125, 207x457, 307x927)"),
-            std::string::npos) << r.output;
+            std::string::npos)
+      << r.output;
   r = run_cli("generate warehouse --shelf-length 0 -o " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("shelf_length must be >= 1, got 0"), std::string::npos) << r.output;
@@ -164,8 +165,8 @@ TEST(CliGenerate, BadInputWritesNothing) {
   const std::string scen = dir.path("out.scen");
   r = run_cli(fmt::format("generate scen --map {} -n 2 --seed 1 -o {}", map, scen));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("2 robots asked but the largest free region has only 1 cells"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 robots asked but the largest free region has only 1 cells"), std::string::npos)
+      << r.output;
   r = run_cli(fmt::format("generate scen --map {} -n 1 -o {}", dir.path("none.map"), scen));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find(dir.path("none.map") + ": no such file"), std::string::npos) << r.output;
@@ -179,7 +180,10 @@ TEST(CliGenerate, BundledExampleIsWhatItsCommandsMake) {
   const std::string map = dir.path("warehouse-small.map");
   const std::string scen = dir.path("warehouse-small.scen");
   ASSERT_EQ(run_cli("generate warehouse --shelf-length 8 --block-rows 9 --block-cols 5 "
-                    "--workstation-width 6 -o " + map).code, 0);
+                    "--workstation-width 6 -o " +
+                    map)
+                .code,
+            0);
   ASSERT_EQ(run_cli(fmt::format("generate scen --map {} -n 150 --seed 1 -o {}", map, scen)).code, 0);
   EXPECT_EQ(slurp(map), slurp(examples + "/warehouse-small.map"));
   EXPECT_EQ(slurp(scen), slurp(examples + "/warehouse-small.scen"));

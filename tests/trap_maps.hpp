@@ -28,8 +28,8 @@ struct Ring {
 
 // Three one-way aisles (rows 0, 2, 4) joined by columns 0 (north), 5 and 11 (south).
 inline RoutingGraph aisles(Grid& grid) {
-  grid = testutil::grid_from({"............", ".@@@@.@@@@@.", "............",
-                              ".@@@@.@@@@@.", "............"});
+  grid =
+      testutil::grid_from({"............", ".@@@@.@@@@@.", "............", ".@@@@.@@@@@.", "............"});
   const std::vector<std::uint8_t> rows = {kEast, 0, kEast, 0, kWest};
   std::vector<std::uint8_t> cols(12, 0);
   cols[0] = kNorth;
@@ -44,8 +44,14 @@ inline RoutingGraph lane(Grid& grid) {
   std::vector<std::uint8_t> m(grid.size(), 0);
   for (int base : {0, 7}) {
     auto set = [&](int x, int y, std::uint8_t mv) { m[at(grid, base + x, y)] |= mv; };
-    set(0, 0, kEast); set(1, 0, kEast); set(2, 0, kSouth); set(2, 1, kSouth);
-    set(2, 2, kWest); set(1, 2, kWest); set(0, 2, kNorth); set(0, 1, kNorth);
+    set(0, 0, kEast);
+    set(1, 0, kEast);
+    set(2, 0, kSouth);
+    set(2, 1, kSouth);
+    set(2, 2, kWest);
+    set(1, 2, kWest);
+    set(0, 2, kNorth);
+    set(0, 1, kNorth);
   }
   m[at(grid, 2, 1)] |= kEast;
   m[at(grid, 7, 1)] |= kWest;
@@ -55,10 +61,10 @@ inline RoutingGraph lane(Grid& grid) {
 
 inline Instance lane_crossing(const Grid& grid) {
   Instance inst;
-  inst.starts = {at(grid, 0, 0), at(grid, 1, 0), at(grid, 0, 1), at(grid, 9, 2), at(grid, 8, 2),
-                 at(grid, 9, 1)};
-  inst.goals = {at(grid, 8, 0), at(grid, 9, 0), at(grid, 7, 2), at(grid, 1, 2), at(grid, 0, 2),
-                at(grid, 2, 2)};
+  inst.starts = {at(grid, 0, 0), at(grid, 1, 0), at(grid, 0, 1),
+                 at(grid, 9, 2), at(grid, 8, 2), at(grid, 9, 1)};
+  inst.goals = {at(grid, 8, 0), at(grid, 9, 0), at(grid, 7, 2),
+                at(grid, 1, 2), at(grid, 0, 2), at(grid, 2, 2)};
   return inst;
 }
 

@@ -9,7 +9,6 @@
 namespace tracs {
 
 // Throws std::runtime_error (with the path) when the file cannot be written.
-void write_file_atomic(const std::filesystem::path& target,
-                       const std::function<void(std::ostream&)>& writer);
+void write_file_atomic(const std::filesystem::path& target, const std::function<void(std::ostream&)>& writer);
 
 }  // namespace tracs

@@ -20,7 +20,7 @@ struct SearchCosts {
   std::span<const std::int32_t> park_time;  // empty: none
   std::int32_t park_penalty = 0;
   std::int32_t t0 = 0;
-  std::int32_t penalty_scale = 1;           // multiplies `penalty`
+  std::int32_t penalty_scale = 1;  // multiplies `penalty`
 };
 
 class CellSearch {

@@ -32,21 +32,21 @@ namespace tracs {
 
 struct SchedulerOptions {
   Variant variant = Variant::kStay;
-  double rho = 1.0;      // capacity ratio of C(e), in (0, 1]
-  int headway = 0;       // Delta: steps between two entries to the same edge
-  int waiver_wait = 6;   // a robot held this long by capacity/headway/junction ignores them
-  bool detours = true;   // re-route around parked robots ahead when cheaper than evicting
-  int lookahead = 12;    // cells of the route scanned for parked robots at decision points
-  int park_penalty = 32; // extra cost of crossing a parked robot's cell in detour searches
-  int loop_penalty_scale = 64; // ... times this for the way back of a parked robot's loop
-  int max_reroutes = 16; // detours + step-asides per robot
+  double rho = 1.0;                    // capacity ratio of C(e), in (0, 1]
+  int headway = 0;                     // Delta: steps between two entries to the same edge
+  int waiver_wait = 6;                 // a robot held this long by capacity/headway/junction ignores them
+  bool detours = true;                 // re-route around parked robots ahead when cheaper than evicting
+  int lookahead = 12;                  // cells of the route scanned for parked robots at decision points
+  int park_penalty = 32;               // extra cost of crossing a parked robot's cell in detour searches
+  int loop_penalty_scale = 64;         // ... times this for the way back of a parked robot's loop
+  int max_reroutes = 16;               // detours + step-asides per robot
   bool loops_count_as_demand = false;  // robots looping back to their goal count in demand
-  int max_holds = 0;     // loops a robot drives instead of parking on a goal still in demand
-  bool parking_order = true;  // deepest goal in a one-way aisle parks first (stay)
-  int max_gate_loops = 24;    // loops a robot drives waiting for that order
-  int unstick_wait = 2;  // steps two facing robots wait before one steps aside
-  int stall_steps = 0;   // watchdog: steps without any move (0: automatic)
-  int livelock_steps = 0;// watchdog: steps without a new finished robot (0: automatic)
+  int max_holds = 0;                   // loops a robot drives instead of parking on a goal still in demand
+  bool parking_order = true;           // deepest goal in a one-way aisle parks first (stay)
+  int max_gate_loops = 24;             // loops a robot drives waiting for that order
+  int unstick_wait = 2;                // steps two facing robots wait before one steps aside
+  int stall_steps = 0;                 // watchdog: steps without any move (0: automatic)
+  int livelock_steps = 0;              // watchdog: steps without a new finished robot (0: automatic)
 };
 
 struct ScheduleStats {

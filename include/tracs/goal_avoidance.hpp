@@ -17,10 +17,10 @@
 namespace tracs {
 
 struct GoalAvoidOptions {
-  std::int32_t park_penalty = 16;  // extra cost of crossing a parked robot's goal
-  std::int32_t slack = 4;          // robots are expected to park this many steps early
-  int repairs_per_route = 4;       // re-plans per route and pass
-  int passes = 2;                  // passes over all robots (arrival estimates change)
+  std::int32_t park_penalty = 16;     // extra cost of crossing a parked robot's goal
+  std::int32_t slack = 4;             // robots are expected to park this many steps early
+  int repairs_per_route = 4;          // re-plans per route and pass
+  int passes = 2;                     // passes over all robots (arrival estimates change)
   std::size_t max_expansions = 8192;  // per re-plan: only cheap ways round are worth it
 };
 
@@ -35,7 +35,6 @@ struct GoalAvoidReport {
 // and follows the allowed moves. Stops early (routes stay valid) once `stop` says time is up.
 GoalAvoidReport avoid_parked_goals(const RoutingGraph& graph, const Instance& inst,
                                    std::vector<std::vector<Cell>>& routes,
-                                   const GoalAvoidOptions& options = {},
-                                   const Termination* stop = nullptr);
+                                   const GoalAvoidOptions& options = {}, const Termination* stop = nullptr);
 
 }  // namespace tracs

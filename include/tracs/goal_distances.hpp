@@ -19,7 +19,7 @@ class MoveTable {
   explicit MoveTable(const RoutingGraph& graph);
 
   std::int32_t size() const { return static_cast<std::int32_t>(cell_.size()); }
-  std::int32_t id(Cell c) const { return id_[c]; }     // -1 for blocked cells
+  std::int32_t id(Cell c) const { return id_[c]; }  // -1 for blocked cells
   Cell cell(std::int32_t v) const { return cell_[v]; }
   std::span<const std::int32_t> out(std::int32_t v) const {
     return {out_.data() + 4 * static_cast<std::size_t>(v), out_count_[v]};
@@ -61,9 +61,9 @@ class GoalDistances {
  private:
   struct Table {
     std::vector<std::uint32_t> dist;
-    std::vector<std::int32_t> queue;          // BFS order (no penalty)
+    std::vector<std::int32_t> queue;  // BFS order (no penalty)
     std::size_t head = 0;
-    std::vector<std::uint64_t> heap;          // (distance << 32 | cell), Dijkstra (penalty)
+    std::vector<std::uint64_t> heap;  // (distance << 32 | cell), Dijkstra (penalty)
     std::vector<std::uint8_t> settled;
   };
   std::uint32_t get_weighted(std::size_t i, std::int32_t v);

@@ -44,35 +44,35 @@ struct GraphOptions {
 
 // A straight corridor between obstacles, one lane of it: its cells in travel order.
 struct Aisle {
-  std::vector<Cell> cells;   // for two-way aisles, in the lane's nominal direction
-  Move direction = kEast;    // travel direction (nominal for two-way aisles)
+  std::vector<Cell> cells;  // for two-way aisles, in the lane's nominal direction
+  Move direction = kEast;   // travel direction (nominal for two-way aisles)
   bool horizontal = true;
-  bool two_way = false;      // every link of it is allowed both ways
-  int lane = 0;              // 0 = topmost (horizontal) or leftmost (vertical) lane
-  int lanes = 1;             // lanes of the corridor this aisle belongs to
-  std::int32_t lane_id = -1; // the straight run it lies on (see BuiltGraph::lane_of)
+  bool two_way = false;       // every link of it is allowed both ways
+  int lane = 0;               // 0 = topmost (horizontal) or leftmost (vertical) lane
+  int lanes = 1;              // lanes of the corridor this aisle belongs to
+  std::int32_t lane_id = -1;  // the straight run it lies on (see BuiltGraph::lane_of)
 };
 
 struct GraphReport {
-  int lanes = 0;               // straight runs of >= 2 free cells, each one-way or two-way
+  int lanes = 0;  // straight runs of >= 2 free cells, each one-way or two-way
   int aisles = 0;
-  int junctions = 0;           // RoutingGraph vertices
-  int edges = 0;               // RoutingGraph edges
-  int one_way_cells = 0;       // free cells with some one-way link
-  int two_way_cells = 0;       // free cells all of whose links are two-way (segments)
-  int isolated_cells = 0;      // free cells without any free neighbour
-  int open_area_cells = 0;     // free cells in no aisle
-  int segments = 0;            // two-way segments (mutually exclusive resources)
+  int junctions = 0;        // RoutingGraph vertices
+  int edges = 0;            // RoutingGraph edges
+  int one_way_cells = 0;    // free cells with some one-way link
+  int two_way_cells = 0;    // free cells all of whose links are two-way (segments)
+  int isolated_cells = 0;   // free cells without any free neighbour
+  int open_area_cells = 0;  // free cells in no aisle
+  int segments = 0;         // two-way segments (mutually exclusive resources)
   // Two-way links joining two cells that both keep one-way links, so no segment covers them
   // (RoutingEdge::two_way with no interior cells); the scheduler must guard them itself.
   int bare_two_way_links = 0;
-  int bridge_links = 0;        // links kept two-way because they are bridges
-  int components = 0;          // strongly connected components of the directed cell graph
-  int free_components = 0;     // connected free regions of the grid
-  bool strongly_connected = false;  // every free region is one strongly connected component
-  int corner_conflicts = 0;    // inside corners whose lanes could not both be satisfied
-  int flipped_lanes = 0;       // lanes reversed by the repair
-  int two_way_repairs = 0;     // lane pieces made two-way by the repair
+  int bridge_links = 0;              // links kept two-way because they are bridges
+  int components = 0;                // strongly connected components of the directed cell graph
+  int free_components = 0;           // connected free regions of the grid
+  bool strongly_connected = false;   // every free region is one strongly connected component
+  int corner_conflicts = 0;          // inside corners whose lanes could not both be satisfied
+  int flipped_lanes = 0;             // lanes reversed by the repair
+  int two_way_repairs = 0;           // lane pieces made two-way by the repair
   std::vector<Cell> repaired_cells;  // cells whose moves the repair changed, ascending
   double build_ms = 0.0;
   // The deadline of build_routing_graph's `stop` passed before the graph was complete: the
@@ -92,7 +92,6 @@ struct BuiltGraph {
 BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options = {});
 // The same under a deadline: checked between the stages (each a few linear passes over the
 // cells) and inside the connectivity repair; report.interrupted says it passed.
-BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options,
-                               const Termination* stop);
+BuiltGraph build_routing_graph(const Grid& grid, const GraphOptions& options, const Termination* stop);
 
 }  // namespace tracs

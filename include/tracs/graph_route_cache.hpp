@@ -16,7 +16,7 @@
 namespace tracs {
 
 struct GraphRoute {
-  int cost = -1;                     // moves; -1 when `to` is unreachable
+  int cost = -1;                    // moves; -1 when `to` is unreachable
   std::vector<std::int32_t> edges;  // edge ids in travel order
 };
 
@@ -29,15 +29,14 @@ struct GraphSearchScratch {
 };
 
 // Shortest route between junction cells `from` and `to`; `expansions` counts popped nodes.
-GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to,
-                       GraphSearchScratch& scratch, std::uint64_t& expansions);
+GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to, GraphSearchScratch& scratch,
+                       std::uint64_t& expansions);
 
 class GraphRouteCache {
  public:
   explicit GraphRouteCache(const RoutingGraph& graph) : graph_(graph) {}
   // The route from junction cell `from` to junction cell `to`, from the cache or from A*.
-  GraphRoute get(Cell from, Cell to, GraphSearchScratch& scratch, std::uint64_t& expansions,
-                 bool& hit);
+  GraphRoute get(Cell from, Cell to, GraphSearchScratch& scratch, std::uint64_t& expansions, bool& hit);
   std::size_t size() const;
 
  private:

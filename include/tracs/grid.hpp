@@ -26,10 +26,14 @@ inline constexpr std::uint8_t kAllMoves = 15;
 
 constexpr Move opposite(Move m) {
   switch (m) {
-    case kEast: return kWest;
-    case kWest: return kEast;
-    case kSouth: return kNorth;
-    default: return kSouth;
+    case kEast:
+      return kWest;
+    case kWest:
+      return kEast;
+    case kSouth:
+      return kNorth;
+    default:
+      return kSouth;
   }
 }
 

@@ -26,11 +26,11 @@
 namespace tracs {
 
 struct RouterOptions {
-  int k = 4;        // entry (and exit) candidates per robot
-  int radius = 12;  // moves the local searches go once they have found a junction
-  int threads = 1;  // route_all and the prepare step
-  bool use_table = true;                        // build the junction table when it fits
-  std::size_t table_max_bytes = 64ull << 20;    // memory cap of that table
+  int k = 4;                                  // entry (and exit) candidates per robot
+  int radius = 12;                            // moves the local searches go once they have found a junction
+  int threads = 1;                            // route_all and the prepare step
+  bool use_table = true;                      // build the junction table when it fits
+  std::size_t table_max_bytes = 64ull << 20;  // memory cap of that table
 };
 
 struct RouterStats {
@@ -57,8 +57,7 @@ class HybridRouter {
   // All robots, in parallel on options.threads threads; identical for any thread count.
   // With `stop`, every worker checks its deadline before each robot and, once it has passed,
   // leaves the remaining routes empty (the caller sees stop->time_up() and gives up).
-  std::vector<std::vector<Cell>> route_all(const std::vector<Cell>& starts,
-                                           const std::vector<Cell>& goals,
+  std::vector<std::vector<Cell>> route_all(const std::vector<Cell>& starts, const std::vector<Cell>& goals,
                                            const Termination* stop = nullptr);
 
   RouterStats stats() const;

@@ -20,8 +20,7 @@ class JunctionTable {
 
   // nullptr when J^2 * 3 bytes exceed max_bytes or a distance does not fit 16 bits.
   // Rows are independent, so `threads` only changes the speed, never the result.
-  static std::unique_ptr<JunctionTable> build(const RoutingGraph& graph, std::size_t max_bytes,
-                                              int threads);
+  static std::unique_ptr<JunctionTable> build(const RoutingGraph& graph, std::size_t max_bytes, int threads);
 
   // Moves from junction index `from` to junction index `to`; -1 when unreachable.
   int distance(std::int32_t from, std::int32_t to) const {
@@ -29,9 +28,7 @@ class JunctionTable {
     return d == kNoPath ? -1 : d;
   }
   // Position in out_edges(junction `from`) of the first edge of a shortest route to `to`.
-  std::uint8_t next_slot(std::int32_t from, std::int32_t to) const {
-    return hop_[row(to) + pos_[from]];
-  }
+  std::uint8_t next_slot(std::int32_t from, std::int32_t to) const { return hop_[row(to) + pos_[from]]; }
   std::size_t junction_count() const { return count_; }
   std::size_t bytes() const { return dist_.size() * 3; }
 

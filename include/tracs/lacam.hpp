@@ -39,9 +39,9 @@ struct LacamOptions {
 };
 
 struct LacamStats {
-  std::size_t nodes = 0;        // configurations generated
-  std::size_t expansions = 0;   // constraint nodes tried
-  std::size_t revisits = 0;     // successors that were already known
+  std::size_t nodes = 0;       // configurations generated
+  std::size_t expansions = 0;  // constraint nodes tried
+  std::size_t revisits = 0;    // successors that were already known
 };
 
 struct LacamResult {
@@ -55,18 +55,17 @@ struct LacamResult {
 // From `starts` to `goals` (grid cells, one per robot). Under kVanish a start of kNoCell is a
 // robot that has already left.
 LacamResult lacam_solve(const RoutingGraph& graph, const std::vector<Cell>& starts,
-                        const std::vector<Cell>& goals, const LacamOptions& options,
-                        const Termination& stop);
+                        const std::vector<Cell>& goals, const LacamOptions& options, const Termination& stop);
 
 // What the search added to a scheduled run.
 struct FinishReport {
-  bool used = false;               // the run was unfinished and the search ran
-  int attempt = 0;                 // the planner's attempt it belongs to (planner.hpp)
+  bool used = false;  // the run was unfinished and the search ran
+  int attempt = 0;    // the planner's attempt it belongs to (planner.hpp)
   PlanStatus status = PlanStatus::kSolved;
-  std::int64_t from_step = 0;      // the step the search started from
-  std::int64_t steps = 0;          // steps it appended
-  int stages = 0;                  // searches run (each brings at least one more robot home)
-  std::size_t unfinished = 0;      // robots not at their goal when it started
+  std::int64_t from_step = 0;  // the step the search started from
+  std::int64_t steps = 0;      // steps it appended
+  int stages = 0;              // searches run (each brings at least one more robot home)
+  std::size_t unfinished = 0;  // robots not at their goal when it started
   LacamStats stats;
   double ms = 0;
 };

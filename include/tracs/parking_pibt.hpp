@@ -33,13 +33,13 @@ namespace tracs {
 
 struct ParkingOptions {
   static constexpr std::size_t kAnyShadow = std::numeric_limits<std::size_t>::max();
-  std::int64_t stall_steps = 600;  // ends (no_progress) when no robot parked for this many steps
-  int claim_radius = 40;           // a robot this close to its goal reserves its shadow ...
+  std::int64_t stall_steps = 600;       // ends (no_progress) when no robot parked for this many steps
+  int claim_radius = 40;                // a robot this close to its goal reserves its shadow ...
   std::size_t max_shadow = kAnyShadow;  // ... when the shadow has at most this many cells
-  int refresh_parks = 32;          // a distance table older than this many parks is rebuilt
-  std::size_t max_memory_mb = 1024;  // it does not start when its distance tables (one per
-                                     // robot, 4 B per cell) would need more
-  std::uint64_t seed = 0;          // PIBT's tie-breaks
+  int refresh_parks = 32;               // a distance table older than this many parks is rebuilt
+  std::size_t max_memory_mb = 1024;     // it does not start when its distance tables (one per
+                                        // robot, 4 B per cell) would need more
+  std::uint64_t seed = 0;               // PIBT's tie-breaks
 };
 
 struct ParkingReport {

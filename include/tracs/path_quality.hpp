@@ -19,8 +19,8 @@ struct DistanceBucket {
   int hi;  // first distance past it; -1: no upper end
 };
 // Distance 0 (start = goal) has no ratio and is never sampled.
-inline constexpr std::array<DistanceBucket, 4> kPathQualityBuckets = {{
-    {"0-20", 1, 20}, {"20-50", 20, 50}, {"50-100", 50, 100}, {"100+", 100, -1}}};
+inline constexpr std::array<DistanceBucket, 4> kPathQualityBuckets = {
+    {{"0-20", 1, 20}, {"20-50", 20, 50}, {"50-100", 50, 100}, {"100+", 100, -1}}};
 // Bucket index of a BFS distance, -1 for 0 or unreachable.
 int bucket_of(int bfs_distance);
 
@@ -53,8 +53,7 @@ struct PathQualityReport {
 // Up to pairs_per_bucket pairs per bucket: each start is a uniform free cell, and it gives
 // every bucket that still needs pairs one goal drawn uniformly among the cells at that
 // bucket's BFS distance. Buckets a map cannot fill (a small map has no 100+ pairs) stay short.
-std::vector<PathQualityPair> sample_path_quality_pairs(const Grid& grid,
-                                                       const PathQualityOptions& options);
+std::vector<PathQualityPair> sample_path_quality_pairs(const Grid& grid, const PathQualityOptions& options);
 
 // Routes every pair with route_all and fills route_length, ratio and the per-bucket summary.
 PathQualityReport measure_path_quality(HybridRouter& router, std::vector<PathQualityPair> pairs);

@@ -30,8 +30,8 @@ using Config = std::vector<std::int32_t>;
 
 class Pibt {
  public:
-  Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals,
-       Variant variant, std::uint64_t seed);
+  Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals, Variant variant,
+       std::uint64_t seed);
 
   // The next configuration after `from`. `fixed` pins robots to cells first (LaCAM's
   // constraints); the rest move by PIBT in `order` (highest priority first). Returns false when
@@ -43,7 +43,7 @@ class Pibt {
  private:
   bool push(std::int32_t i);  // PIBT for robot i; true when it found a cell
   void clear();
-  void mark_demand();         // stay: cells on the robots' greedy ways to their goals
+  void mark_demand();  // stay: cells on the robots' greedy ways to their goals
   void trace_way(std::size_t i, std::int32_t v);
 
   const MoveTable* moves_;

@@ -6,10 +6,9 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "tracs/edge_scheduler.hpp"
 #include "tracs/goal_avoidance.hpp"
@@ -25,8 +24,8 @@ namespace tracs {
 
 struct PlanOptions {
   Variant variant = Variant::kStay;
-  double rho = 1.0;          // capacity ratio of C(e) = max(1, floor(rho * l(e)))
-  int headway = 0;           // Delta, steps between entries to one edge
+  double rho = 1.0;  // capacity ratio of C(e) = max(1, floor(rho * l(e)))
+  int headway = 0;   // Delta, steps between entries to one edge
   // k, radius, threads of the hybrid router. The junction table is off by default: on maps
   // whose open areas are street grids (thousands of junctions) building it costs more than
   // the A* + cache it replaces (warehouse-10-20-10-2-1: 355-735 ms vs 120 ms for N=1000).
@@ -41,14 +40,14 @@ struct PlanOptions {
   double time_limit_s = 60;
   std::optional<std::chrono::steady_clock::time_point> clock_start;
   std::int64_t max_steps = 0;  // hard step limit (0: automatic, 64 x (width + height) + 1000)
-  bool avoid_goals = true;   // stay: refine routes away from goals parked before they pass
+  bool avoid_goals = true;     // stay: refine routes away from goals parked before they pass
   GoalAvoidOptions goal_avoid;
   SchedulerOptions scheduler;  // the rest of the scheduler's settings (variant/rho/headway
                                // are taken from above)
   // When the scheduler's watchdog ends a run unfinished (no_progress), LaCAM continues from
   // the configuration it reached (lacam.hpp), under the same deadline and step limit.
   bool finish_with_search = true;
-  LacamOptions lacam;          // its variant is taken from above
+  LacamOptions lacam;  // its variant is taken from above
   // With the search behind it, the scheduler's livelock bound (steps without a new robot
   // finished) is this many steps instead of 8 x (width + height) + 512; 0 keeps that. Handing
   // over early keeps the scheduler's slow tail out of the plan (warehouse-10-20-10-2-1, N=500,
@@ -58,9 +57,9 @@ struct PlanOptions {
   // attempt_options): three more scheduler runs, each with one setting changed, then safe
   // parking from the start (parking_pibt.hpp) with the search behind it. 1: no retry, at most 5.
   int attempts = 5;
-  ParkingOptions parking;      // the last attempt's settings ...
-  int parking_tries = 6;       // ... and its runs, seeds parking.seed, +1, ... until one solves
-  bool validate = true;      // run the independent validator on the result (not timed)
+  ParkingOptions parking;  // the last attempt's settings ...
+  int parking_tries = 6;   // ... and its runs, seeds parking.seed, +1, ... until one solves
+  bool validate = true;    // run the independent validator on the result (not timed)
 };
 
 // Path quality of one distance bucket (SPEC §2): executed moves / BFS distance.
@@ -71,28 +70,28 @@ struct QualityBucket {
 };
 
 struct PlanMetrics {
-  double success_rate = 0;        // robots finished / N
-  std::int64_t makespan = 0;      // largest finish step (finished robots)
-  std::int64_t flowtime = 0;      // sum of finish steps (sum of costs, stay semantics)
-  double planning_ms = 0;         // routing + scheduling wall time
-  double graph_ms = 0;            // routing-graph construction, reported beside it
-  double routing_ms = 0;          // of planning_ms: hybrid routing (+ refinement)
-  double scheduling_ms = 0;       // of planning_ms: the EdgeScheduler
-  std::int64_t cell_visits = 0;   // cells entered, over all robots
+  double success_rate = 0;       // robots finished / N
+  std::int64_t makespan = 0;     // largest finish step (finished robots)
+  std::int64_t flowtime = 0;     // sum of finish steps (sum of costs, stay semantics)
+  double planning_ms = 0;        // routing + scheduling wall time
+  double graph_ms = 0;           // routing-graph construction, reported beside it
+  double routing_ms = 0;         // of planning_ms: hybrid routing (+ refinement)
+  double scheduling_ms = 0;      // of planning_ms: the EdgeScheduler
+  std::int64_t cell_visits = 0;  // cells entered, over all robots
   std::int64_t contention_events = 0;
   std::int64_t lower_bound = 0;   // sum of BFS distances start -> goal
   std::int64_t route_length = 0;  // sum of planned route moves before scheduling
   std::array<QualityBucket, 4> path_quality;
-  ScheduleStats scheduler;        // yields, detours, holds, ...
+  ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
-  FinishReport finisher;          // the configuration search after the scheduler, if it ran
-  ParkingReport parking;          // safe parking, when the attempts came to it
-  int attempts = 0;               // attempts made (stay retries with other settings)
-  bool validated = false;         // the validator ran and found the plan valid
+  FinishReport finisher;   // the configuration search after the scheduler, if it ran
+  ParkingReport parking;   // safe parking, when the attempts came to it
+  int attempts = 0;        // attempts made (stay retries with other settings)
+  bool validated = false;  // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
   // quality covers only the robots measured until then.
   bool distances_complete = true;
-  double peak_rss_mb = 0;         // the process's peak resident set at the end (getrusage)
+  double peak_rss_mb = 0;  // the process's peak resident set at the end (getrusage)
 };
 
 struct PlanResult {

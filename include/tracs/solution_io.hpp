@@ -31,7 +31,7 @@ enum class SolutionFormat { kText, kJson };
 
 // What a solution file says besides the paths.
 struct SolutionMeta {
-  std::string map_file;    // map name as recorded (text: map_file=, JSON: "map")
+  std::string map_file;  // map name as recorded (text: map_file=, JSON: "map")
   std::string solver = "tracs";
   bool solved = true;
   double comp_time_ms = 0.0;
@@ -66,13 +66,13 @@ SolutionFile read_solution(const std::filesystem::path& file, const Grid& grid);
 // last cell; soc and makespan in the header as lacam3 computes them (a robot's cost is the
 // step after which it never leaves its last cell). Throws std::invalid_argument for a vanish
 // plan (write JSON instead) or when the instance and the solution disagree in robot count.
-void write_solution_text(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta);
+void write_solution_text(std::ostream& out, const Grid& grid, const Instance& inst, const Solution& solution,
+                         const SolutionMeta& meta);
 
 // Writes the JSON format. Under stay each path is cut after its robot's cost step (it stays
 // there); under vanish the whole path is written. metrics gains "soc" and "makespan" when the
 // caller did not set them.
-void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst,
-                         const Solution& solution, const SolutionMeta& meta);
+void write_solution_json(std::ostream& out, const Grid& grid, const Instance& inst, const Solution& solution,
+                         const SolutionMeta& meta);
 
 }  // namespace tracs

@@ -39,7 +39,7 @@ std::string_view to_string(ViolationKind kind);
 
 struct Violation {
   ViolationKind kind = ViolationKind::kRobotCount;
-  int step = -1;   // -1 when not tied to a step
+  int step = -1;  // -1 when not tied to a step
   int robot = -1;
   int other = -1;  // the second robot, -1 when none
   Point cell{-1, -1};

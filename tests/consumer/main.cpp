@@ -5,8 +5,8 @@
 #include <string>
 
 #include "tracs/graph_builder.hpp"
-#include "tracs/map_io.hpp"
 #include "tracs/instance.hpp"
+#include "tracs/map_io.hpp"
 #include "tracs/planner.hpp"
 
 int main() {
@@ -17,6 +17,7 @@ int main() {
   tracs::PlanOptions options;
   options.variant = tracs::Variant::kStay;
   const tracs::PlanResult result = tracs::solve(graph, inst, options);
-  std::printf("%s valid=%d\n", std::string(tracs::to_string(result.status)).c_str(), result.metrics.validated);
+  std::printf("%s valid=%d\n", std::string(tracs::to_string(result.status)).c_str(),
+              result.metrics.validated);
   return result.status == tracs::PlanStatus::kSolved && result.metrics.validated ? 0 : 1;
 }
