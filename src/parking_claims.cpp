@@ -57,14 +57,7 @@ bool SafeParking::claim_can_release(std::size_t i, const std::vector<std::int32_
     const std::int32_t j = robot_at_[v];
     if (j >= 0 && pos_[j] == goal_[j]) walled_.push_back(v);
   }
-  for (std::int32_t v : walled_) blocked_[v] = 1;
-  reach(trial_fwd_, true);
-  for (std::int32_t v : walled_) blocked_[v] = 0;
-  for (std::size_t j = 0; j < goal_.size(); ++j) {
-    if (parked_[j] || j == i || trial_fwd_[goal_[j]]) continue;
-    if (std::find(walled_.begin(), walled_.end(), goal_[j]) == walled_.end()) return false;
-  }
-  return true;
+  return goal_cut_off_by_walls() < 0;
 }
 
 void SafeParking::unclaim(std::size_t i) {

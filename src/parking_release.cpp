@@ -92,11 +92,21 @@ bool SafeParking::goals_stay_reachable(std::size_t i) { return goal_cut_off_by(i
 
 // The first unreleased goal that robot i's parked goal would cut off from ref_, -1 if none.
 std::int32_t SafeParking::goal_cut_off_by(std::size_t i) {
-  blocked_[goal_[i]] = 1;
+  walled_.assign(1, goal_[i]);
+  return goal_cut_off_by_walls();
+}
+
+// With the cells of walled_ walled too, the first unreleased robot whose goal (not itself one of
+// them) is cut off from ref_, -1 if none.
+std::int32_t SafeParking::goal_cut_off_by_walls() {
+  for (std::int32_t v : walled_) blocked_[v] = 1;
   reach(trial_fwd_, true);
-  blocked_[goal_[i]] = 0;
+  for (std::int32_t v : walled_) blocked_[v] = 0;
   for (std::size_t j = 0; j < goal_.size(); ++j) {
-    if (j != i && !parked_[j] && !trial_fwd_[goal_[j]]) return static_cast<std::int32_t>(j);
+    if (parked_[j] || trial_fwd_[goal_[j]]) continue;
+    if (std::find(walled_.begin(), walled_.end(), goal_[j]) == walled_.end()) {
+      return static_cast<std::int32_t>(j);
+    }
   }
   return -1;
 }

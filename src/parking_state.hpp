@@ -40,6 +40,7 @@ class SafeParking {
   void reach(Mask& mark, bool forward);
   bool path_exists(std::int32_t from, std::int32_t to);
   std::int32_t goal_cut_off_by(std::size_t i);
+  std::int32_t goal_cut_off_by_walls();
   bool goals_stay_reachable(std::size_t i);
   bool statically_releasable(std::size_t i);
   bool try_release(std::size_t i);
