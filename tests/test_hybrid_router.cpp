@@ -52,25 +52,6 @@ std::vector<Cell> cells(const Grid& g, std::initializer_list<Point> ps) {
   return out;
 }
 
-// The ring of test_routing_graph_derive: clockwise around a pillar, two-way stub at x = 3.
-RoutingGraph ring_with_stub() {
-  const Grid g = testing::grid_of_lines("....\n.@..\n....\n");
-  std::vector<std::uint8_t> m(g.size(), 0);
-  auto at = [&](int x, int y) -> std::uint8_t& { return m[g.cell({x, y})]; };
-  at(0, 0) = kEast;
-  at(1, 0) = kEast;
-  at(2, 0) = kSouth | kEast;
-  at(2, 1) = kSouth;
-  at(2, 2) = kWest;
-  at(1, 2) = kWest;
-  at(0, 2) = kNorth;
-  at(0, 1) = kNorth;
-  at(3, 0) = kWest | kSouth;
-  at(3, 1) = kNorth | kSouth;
-  at(3, 2) = kNorth;
-  return RoutingGraph::from_moves(g, m);
-}
-
 // Shelf blocks with one-lane aisles and cross aisles, oriented by the toy policy.
 Grid small_warehouse() {
   return testing::grid_of_lines(
@@ -86,7 +67,7 @@ Grid small_warehouse() {
 }
 
 TEST(HybridRouter, ExactRouteAroundRing) {
-  const RoutingGraph rg = ring_with_stub();
+  const RoutingGraph rg = testing::ring_with_stub();
   const Grid& g = rg.grid();
   for (bool table : {true, false}) {
     HybridRouter router(rg, {.k = 4, .radius = 12, .threads = 1, .use_table = table});
@@ -252,7 +233,7 @@ TEST(HybridRouter, ParallelRoutesIndependentOfThreadCount) {
 }
 
 TEST(HybridRouter, RejectsBadOptions) {
-  const RoutingGraph rg = ring_with_stub();
+  const RoutingGraph rg = testing::ring_with_stub();
   EXPECT_THROW(HybridRouter(rg, {.k = 0}), std::invalid_argument);
   EXPECT_THROW(HybridRouter(rg, {.threads = 0}), std::invalid_argument);
   HybridRouter r(rg, {});

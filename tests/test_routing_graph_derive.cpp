@@ -10,24 +10,10 @@
 namespace tracs {
 namespace {
 
-// A 4x3 ring around one pillar, driven clockwise, with a two-way stub off its top-right.
+// The ring of test_maps.hpp: the stub makes (2,0) a junction and (3,0..2) one two-way segment.
 TEST(RoutingGraphDerive, RingWithStub) {
-  const Grid g = testing::grid_of_lines("....\n.@..\n....\n");
-  std::vector<std::uint8_t> m(g.size(), 0);
-  auto at = [&](int x, int y) -> std::uint8_t& { return m[g.cell({x, y})]; };
-  // Ring cells (x in 0..2, y in 0..2 except pillar (1,1)): clockwise.
-  at(0, 0) = kEast;
-  at(1, 0) = kEast;
-  at(2, 0) = kSouth | kEast;
-  at(2, 1) = kSouth;
-  at(2, 2) = kWest;
-  at(1, 2) = kWest;
-  at(0, 2) = kNorth;
-  at(0, 1) = kNorth;
-  at(3, 0) = kWest | kSouth;
-  at(3, 1) = kNorth | kSouth;
-  at(3, 2) = kNorth;  // stub column x=3
-  const RoutingGraph rg = RoutingGraph::from_moves(g, m);
+  const RoutingGraph rg = testing::ring_with_stub();
+  const Grid& g = rg.grid();
   EXPECT_TRUE(rg.allows(g.cell({0, 0}), g.cell({1, 0})));
   EXPECT_FALSE(rg.allows(g.cell({1, 0}), g.cell({0, 0})));
   EXPECT_TRUE(rg.is_junction(g.cell({2, 0})));  // the ring meets the stub here
