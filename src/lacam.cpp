@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <memory>
 #include <unordered_map>
 
@@ -32,7 +31,11 @@ struct Node {
   std::int64_t depth = 0;
   std::vector<float> priority;
   std::vector<std::int32_t> order;  // robots that still move, highest priority first
-  std::deque<std::int32_t> tree;    // constraint nodes (pool ids), breadth first
+  // Constraint nodes (pool ids), breadth first: tree[next_constraint] is tried next. A vector
+  // and an index rather than a std::deque, whose first block alone is 512 bytes: on small fleets
+  // that was most of a node.
+  std::vector<std::int32_t> tree;
+  std::size_t next_constraint = 0;
 };
 
 std::uint64_t hash_config(const Config& c) {
@@ -60,9 +63,12 @@ class Search {
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
   LacamResult extract(const Node* goal) const;
-  // Memory held: per node its configuration, priorities, order and tree; per constraint 20 B.
+  // Memory held: per node its configuration, priorities and order (12 B a robot) and about
+  // kNodeBytes of bookkeeping (the node, its heap blocks, its entry in seen_); per constraint
+  // 20 B (the pool entry and its id in a tree).
+  static constexpr std::size_t kNodeBytes = 320;
   std::size_t bytes_used() const {
-    return stats_.nodes * (goals_.size() * 12 + 768) + pool_.size() * (sizeof(Constraint) + 4) +
+    return stats_.nodes * (goals_.size() * 12 + kNodeBytes) + pool_.size() * (sizeof(Constraint) + 4) +
            dist_.bytes();
   }
 
@@ -207,13 +213,13 @@ LacamResult Search::run() {
     // A node at the step limit has no successors worth trying.
     const bool at_limit = stop_->max_steps() > 0 && h.depth + 1 > stop_->max_steps();
     cut_by_steps |= at_limit;
-    if (h.tree.empty() || at_limit) {
-      std::deque<std::int32_t>().swap(h.tree);  // its memory back
+    if (h.next_constraint == h.tree.size() || at_limit) {
+      std::vector<std::int32_t>().swap(h.tree);  // its memory back
+      h.next_constraint = 0;
       open.pop_back();
       continue;
     }
-    const std::int32_t c = h.tree.front();
-    h.tree.pop_front();
+    const std::int32_t c = h.tree[h.next_constraint++];
     branch(h, c);
     pins_of(c, pins);
     ++stats_.expansions;
