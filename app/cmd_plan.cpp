@@ -31,6 +31,7 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   std::string at_goal = "stay";
   std::string finisher = "search";
+  std::string last_search = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -74,6 +75,7 @@ int run_plan(PlanArgs& args) {
   }
   args.options.variant = *parse_variant(args.at_goal);
   args.options.finish_with_search = args.finisher == "search";
+  args.options.last_search = args.last_search == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -174,6 +176,11 @@ void add_plan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
                   "configurations the search may keep before it gives up")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd->add_option("--last-search", args->last_search,
+                  "when every attempt ends unsolved: the search from the starts with the time left, "
+                  "bounded by memory instead of --search-nodes")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");

@@ -227,6 +227,12 @@ LacamResult Search::run() {
     const std::uint64_t key = hash_config(next);
     if (Node* known = find(next, key)) {
       ++stats_.revisits;
+      // A shorter way to a known configuration (as LaCAM* rewires): h cannot descend from it,
+      // since depths only fall towards the root, so the parent links stay a tree.
+      if (h.depth + 1 < known->depth) {
+        known->parent = &h;
+        known->depth = h.depth + 1;
+      }
       open.push_back(known);
       continue;
     }

@@ -87,6 +87,13 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                    {"nodes", f.stats.nodes},
                    {"revisits", f.stats.revisits},
                    {"ms", f.ms}};
+  const FinishReport& l = m.last_search;
+  j["last_search"] = {{"used", l.used},
+                      {"status", std::string(to_string(l.status))},
+                      {"steps", l.steps},
+                      {"nodes", l.stats.nodes},
+                      {"revisits", l.stats.revisits},
+                      {"ms", l.ms}};
   const ParkingReport& p = m.parking;
   j["parking"] = {{"used", p.used},
                   {"tries", p.tries},
@@ -125,6 +132,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"handover_steps", o.handover_steps},
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
+          {"last_search", o.last_search},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <optional>
 
 #include "tracs/peak_memory.hpp"
@@ -52,9 +53,16 @@ std::size_t read_finish(const Instance& inst, Variant variant, const std::vector
 // The search on the whole problem, from the starts: when it has seen every configuration
 // reachable from where a scheduler run stopped, another run would most likely stop in an
 // equally closed space; this search either solves the instance or proves it has no plan.
-bool search_from_start(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                       const Termination& stop, ScheduleResult& out) {
-  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, search_options(options), stop);
+// True when it did one of those (`out` then holds the result); `report` says how it went.
+bool search_from_start(const RoutingGraph& graph, const Instance& inst, const LacamOptions& lo,
+                       const Termination& stop, ScheduleResult& out, FinishReport& report) {
+  const Clock::time_point t0 = Clock::now();
+  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, lo, stop);
+  report.used = true;
+  report.status = r.status;
+  report.stats = r.stats;
+  report.unfinished = inst.size();
+  report.ms = ms_since(t0);
   if (r.status == PlanStatus::kNoRoute) {
     out.status = PlanStatus::kNoRoute;
     out.message = fmt::format(
@@ -65,10 +73,29 @@ bool search_from_start(const RoutingGraph& graph, const Instance& inst, const Pl
   }
   if (r.status != PlanStatus::kSolved) return false;
   out = ScheduleResult{};
-  out.solution.variant = options.variant;
+  out.solution.variant = lo.variant;
   out.solution.paths = std::move(r.paths);
-  read_finish(inst, options.variant, out.solution.paths, out.finish);
+  read_finish(inst, lo.variant, out.solution.paths, out.finish);
+  report.steps = static_cast<std::int64_t>(out.solution.paths.empty() ? 0 : out.solution.paths[0].size()) - 1;
   return true;
+}
+
+// After every attempt ended unsolved: the search from the starts with the time that is left,
+// bounded by memory rather than by nodes (stress seed 154, 12x11, 14 robots: no attempt solves
+// it, this search does after 196,948 nodes, 0.86 s). On a large fleet the memory bound stops
+// it within seconds (warehouse-10-20-10-2-1, N=1000: about 41,000 nodes in 512 MB).
+// Under the automatic step limit it runs without one: its first plans are long (10,344 steps
+// on that 12x11 map), and a plan is never longer than the configurations the memory bound
+// lets it keep. A step limit the caller set holds.
+void search_last(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                 const Termination& stop, ScheduleResult& best, FinishReport& report) {
+  LacamOptions lo = search_options(options);
+  lo.max_nodes = std::numeric_limits<std::size_t>::max();
+  const Termination bound = options.max_steps > 0 ? stop : stop.without_step_limit();
+  if (search_from_start(graph, inst, lo, bound, best, report)) return;
+  best.message += fmt::format("; the configuration search from the start ended {} after {} nodes",
+                              to_string(report.status), report.stats.nodes);
+  if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
 }
 
 // LaCAM from where the scheduler stopped; on success the run is solved and the finish steps
@@ -254,9 +281,13 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     }
     if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
     if (report.used && report.status == PlanStatus::kNoRoute) {
-      search_from_start(graph, inst, options, stop, best);
+      search_from_start(graph, inst, search_options(options), stop, best, res.metrics.last_search);
       break;
     }
+  }
+  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search &&
+      !res.metrics.last_search.used && !stop.time_up()) {
+    search_last(graph, inst, options, stop, best, res.metrics.last_search);
   }
   res.status = best.status;
   res.message = std::move(best.message);

@@ -4,7 +4,9 @@
 
 #include "scheduler_test_util.hpp"
 #include "tracs/grid_search.hpp"
+#include "tracs/map_io.hpp"
 #include "tracs/planner.hpp"
+#include "tracs/scen_io.hpp"
 #include "tracs/validator.hpp"
 #include "tracs/warehouse_generator.hpp"
 
@@ -83,6 +85,42 @@ TEST(Planner, DeterministicForAnyThreadCount) {
   const PlanResult rb = solve(bg, inst, b);
   ASSERT_EQ(ra.status, PlanStatus::kSolved) << ra.message;
   EXPECT_EQ(ra.solution.paths, rb.solution.paths);
+}
+
+// Stress seed 154 (tests/data/stress-154.*): a 12x11 warehouse of one-way rings, 14 robots, goals
+// on the rings. Every attempt (scheduler runs, safe parking, their finishing searches) leaves
+// robots unfinished; the search from the starts, bounded by memory and not by nodes, solves it.
+TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
+  const std::string data = TRACS_TEST_DATA;
+  const Grid grid = read_map(data + "/stress-154.map");
+  const Instance inst = make_instance(grid, read_scen(data + "/stress-154.scen"), 14);
+  const BuiltGraph bg = build_routing_graph(grid);
+  PlanOptions opt;
+  opt.time_limit_s = 120;
+  opt.last_search = false;
+  const PlanResult without = solve(bg, inst, opt);
+  EXPECT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
+  EXPECT_FALSE(without.metrics.last_search.used);
+
+  opt.last_search = true;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid(bg, inst, res);
+  EXPECT_TRUE(res.metrics.validated);
+  EXPECT_TRUE(res.metrics.last_search.used);
+  EXPECT_EQ(res.metrics.last_search.status, PlanStatus::kSolved);
+  // More configurations than the finishing searches may keep, and a plan longer than the
+  // automatic step limit (64 x (12 + 11) + 1000), which this search does not have.
+  EXPECT_GT(res.metrics.last_search.stats.nodes, opt.lacam.max_nodes);
+  EXPECT_GT(res.metrics.makespan, 64 * (12 + 11) + 1000);
+  EXPECT_EQ(res.metrics.last_search.steps, res.metrics.makespan);
+
+  // A step limit the caller sets holds for it too (the automatic one, set by hand).
+  opt.max_steps = 64 * (12 + 11) + 1000;
+  opt.lacam.max_memory_mb = 32;  // it ends at the memory bound: keep that short
+  const PlanResult capped = solve(bg, inst, opt);
+  EXPECT_NE(capped.status, PlanStatus::kSolved);
+  EXPECT_TRUE(capped.metrics.last_search.used);
 }
 
 TEST(Planner, StatusNamesAreStable) {

@@ -59,7 +59,11 @@ struct PlanOptions {
   int attempts = 5;
   ParkingOptions parking;  // the last attempt's settings ...
   int parking_tries = 6;   // ... and its runs, seeds parking.seed, +1, ... until one solves
-  bool validate = true;    // run the independent validator on the result (not timed)
+  // When every attempt ends unsolved and time is left: the search on the whole problem from
+  // the starts, bounded by the deadline and lacam.max_memory_mb instead of lacam.max_nodes.
+  // Small puzzle-like instances need far more configurations than a finishing search keeps.
+  bool last_search = true;
+  bool validate = true;  // run the independent validator on the result (not timed)
 };
 
 // Path quality of one distance bucket (SPEC §2): executed moves / BFS distance.
@@ -84,10 +88,11 @@ struct PlanMetrics {
   std::array<QualityBucket, 4> path_quality;
   ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
-  FinishReport finisher;   // the configuration search after the scheduler, if it ran
-  ParkingReport parking;   // safe parking, when the attempts came to it
-  int attempts = 0;        // attempts made (stay retries with other settings)
-  bool validated = false;  // the validator ran and found the plan valid
+  FinishReport finisher;     // the configuration search after the scheduler, if it ran
+  ParkingReport parking;     // safe parking, when the attempts came to it
+  FinishReport last_search;  // the search from the starts after every attempt (from_step 0)
+  int attempts = 0;          // attempts made (stay retries with other settings)
+  bool validated = false;    // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
   // quality covers only the robots measured until then.
   bool distances_complete = true;

@@ -24,6 +24,12 @@ class Termination {
   // The deadline has passed (thread-safe: reads the clock only).
   bool time_up() const { return deadline_ && Clock::now() >= *deadline_; }
   std::int64_t max_steps() const { return max_steps_; }
+  // The same deadline without a step limit.
+  Termination without_step_limit() const {
+    Termination t = *this;
+    t.max_steps_ = 0;
+    return t;
+  }
   std::optional<Clock::time_point> deadline() const { return deadline_; }
 
  private:
