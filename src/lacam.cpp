@@ -3,10 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <memory>
-#include <unordered_map>
+#include <span>
 
+#include "lacam_store.hpp"
 #include "tracs/goal_distances.hpp"
 #include "tracs/pibt.hpp"
 
@@ -14,31 +15,34 @@ namespace tracs {
 namespace {
 
 using Pins = std::vector<std::pair<std::int32_t, std::int32_t>>;
+using Span = std::span<const std::int32_t>;
 
-// A constraint node: "robot `who` goes to `where`", on top of its parent's constraints. Kept in
-// one pool as a linked list, so a child costs 16 bytes instead of a copy of all its pins.
+// A constraint node: "robot `who` goes to `where`", on top of its parent's constraints (a
+// node's root constraint has who = -1: none). Kept in one pool as a linked list, so a child
+// costs 20 bytes instead of a copy of all its pins; `next` links the constraints a node still
+// has to try, breadth first.
 struct Constraint {
   std::int32_t parent = -1;
   std::int32_t who = -1;
   std::int32_t where = -1;
   std::int32_t depth = 0;
+  std::int32_t next = -1;
 };
 
 // A high-level node: a configuration, how it was reached, and the constraints still to try.
+// Its arrays live in the search's arenas (lacam_store.hpp), so the node itself owns no memory.
 struct Node {
-  Config config;
+  const std::int32_t* config = nullptr;  // one cell per robot
+  const float* priority = nullptr;       // one per robot
+  const std::int32_t* order = nullptr;   // robots that still move, highest priority first
+  std::int32_t order_size = 0;
+  std::int32_t next = -1, last = -1;  // constraints still to try (pool ids), first and last
   Node* parent = nullptr;
   std::int64_t depth = 0;
-  std::vector<float> priority;
-  std::vector<std::int32_t> order;  // robots that still move, highest priority first
-  // Constraint nodes (pool ids), breadth first: tree[next_constraint] is tried next. A vector
-  // and an index rather than a std::deque, whose first block alone is 512 bytes: on small fleets
-  // that was most of a node.
-  std::vector<std::int32_t> tree;
-  std::size_t next_constraint = 0;
+  std::uint64_t key = 0;  // hash_config(config)
 };
 
-std::uint64_t hash_config(const Config& c) {
+std::uint64_t hash_config(Span c) {
   std::uint64_t h = 0x9E3779B97F4A7C15ULL ^ c.size();
   for (std::int32_t v : c) {
     h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) + 0x9E3779B97F4A7C15ULL + (h << 6) +
@@ -54,22 +58,19 @@ class Search {
   LacamResult run();
 
  private:
-  bool at_rest(std::size_t i, const Config& c) const {
+  bool at_rest(std::size_t i, const std::int32_t* c) const {
     return c[i] == goals_[i] || (c[i] == kGone && opt_.variant == Variant::kVanish);
   }
-  bool is_goal(const Config& c) const;
-  Node* make_node(Config c, std::uint64_t key, Node* parent);  // key: hash_config(c)
-  Node* find(const Config& c, std::uint64_t h) const;
+  bool is_goal(const std::int32_t* c) const;
+  Node* make_node(Span c, std::uint64_t key, Node* parent);  // key: hash_config(c)
+  void append(Node& h, const Constraint& c);
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
   LacamResult extract(const Node* goal) const;
-  // Memory held: per node its configuration, priorities and order (12 B a robot) and about
-  // kNodeBytes of bookkeeping (the node, its heap blocks, its entry in seen_); per constraint
-  // 20 B (the pool entry and its id in a tree).
-  static constexpr std::size_t kNodeBytes = 320;
+  // Memory held: the arenas, the table, the constraint pool and the distance tables.
   std::size_t bytes_used() const {
-    return stats_.nodes * (goals_.size() * 12 + kNodeBytes) + pool_.size() * (sizeof(Constraint) + 4) +
-           dist_.bytes();
+    return nodes_.bytes() + cells_.bytes() + priorities_.bytes() + seen_.bytes() +
+           pool_.capacity() * sizeof(Constraint) + dist_.bytes();
   }
 
   const Termination* stop_;
@@ -80,9 +81,11 @@ class Search {
   GoalDistances dist_;
   Pibt pibt_;
   Rng rng_;
-  std::vector<std::unique_ptr<Node>> nodes_;
-  std::vector<Constraint> pool_{Constraint{}};  // [0]: the empty constraint
-  std::unordered_map<std::uint64_t, std::vector<Node*>> seen_;
+  lacam::BlockArena<Node> nodes_{4096};
+  lacam::BlockArena<std::int32_t> cells_{1 << 18};  // configurations and orders
+  lacam::BlockArena<float> priorities_{1 << 17};
+  lacam::NodeTable<Node> seen_;
+  std::vector<Constraint> pool_;
   LacamStats stats_;
 };
 
@@ -106,10 +109,10 @@ Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts, const
       pibt_(moves_, dist_, goals_, options.variant, options.seed),
       rng_(options.seed ^ 0x5DEECE66DULL) {}
 
-bool Search::is_goal(const Config& c) const {
+bool Search::is_goal(const std::int32_t* c) const {
   const bool partial = !opt_.required.empty();
   std::size_t extra = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) {
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
     const bool rest = at_rest(i, c);
     if (partial && !opt_.required[i]) {
       extra += rest;
@@ -120,62 +123,71 @@ bool Search::is_goal(const Config& c) const {
   return !partial || extra >= opt_.extra;
 }
 
-Node* Search::make_node(Config c, std::uint64_t key, Node* parent) {
-  auto node = std::make_unique<Node>();
-  Node& h = *node;
+Node* Search::make_node(Span c, std::uint64_t key, Node* parent) {
+  Node& h = *nodes_.take(1);
+  h = Node{};
   const std::size_t n = c.size();
   h.parent = parent;
   h.depth = parent ? parent->depth + 1 : 0;
-  h.priority.resize(n);
+  h.key = key;
+  float* priority = priorities_.take(n);
+  std::int32_t* config = cells_.take(n);
+  std::copy(c.begin(), c.end(), config);
+  std::int32_t* order = cells_.take(n);
+  std::int32_t moving = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (parent == nullptr) {  // the start: farther robots first, below any earned priority
       const std::uint32_t d = c[i] == kGone ? 0 : dist_.get(i, c[i]);
-      h.priority[i] = static_cast<float>(d) / static_cast<float>(moves_.size() + 1);
+      priority[i] = static_cast<float>(d) / static_cast<float>(moves_.size() + 1);
     } else if (c[i] != goals_[i]) {  // priority grows while a robot is away from its goal
-      h.priority[i] = parent->priority[i] + 1;
+      priority[i] = parent->priority[i] + 1;
     } else {
-      h.priority[i] = parent->priority[i] - std::floor(parent->priority[i]);
+      priority[i] = parent->priority[i] - std::floor(parent->priority[i]);
     }
     const bool leaves = c[i] == kGone || (opt_.variant == Variant::kVanish && c[i] == goals_[i]);
-    if (!leaves) h.order.push_back(static_cast<std::int32_t>(i));
+    if (!leaves) order[moving++] = static_cast<std::int32_t>(i);
   }
-  std::stable_sort(h.order.begin(), h.order.end(),
-                   [&](std::int32_t a, std::int32_t b) { return h.priority[a] > h.priority[b]; });
-  h.config = std::move(c);
-  h.tree.push_back(0);  // the root constraint: none
-  seen_[key].push_back(&h);
-  nodes_.push_back(std::move(node));
+  std::stable_sort(order, order + moving,
+                   [&](std::int32_t a, std::int32_t b) { return priority[a] > priority[b]; });
+  h.config = config;
+  h.priority = priority;
+  h.order = order;
+  h.order_size = moving;
+  append(h, Constraint{});  // the root constraint: none
+  seen_.insert(&h);
   ++stats_.nodes;
   return &h;
 }
 
-Node* Search::find(const Config& c, std::uint64_t h) const {
-  const auto it = seen_.find(h);
-  if (it == seen_.end()) return nullptr;
-  for (Node* n : it->second) {
-    if (n->config == c) return n;
+void Search::append(Node& h, const Constraint& c) {
+  const auto id = static_cast<std::int32_t>(pool_.size());
+  pool_.push_back(c);
+  if (h.last < 0) {
+    h.next = id;
+  } else {
+    pool_[static_cast<std::size_t>(h.last)].next = id;
   }
-  return nullptr;
+  h.last = id;
 }
 
 // Children of a constraint node: pin the next robot in the order to each of its cells.
 void Search::branch(Node& h, std::int32_t c) {
   const std::int32_t depth = pool_[static_cast<std::size_t>(c)].depth;
-  if (static_cast<std::size_t>(depth) >= h.order.size()) return;
-  const std::int32_t i = h.order[static_cast<std::size_t>(depth)];
+  if (depth >= h.order_size) return;
+  const std::int32_t i = h.order[depth];
   const std::int32_t v = h.config[i];
-  std::vector<std::int32_t> cells(moves_.out(v).begin(), moves_.out(v).end());
-  cells.push_back(v);
-  rng_.shuffle(cells);
-  for (std::int32_t u : cells) {
-    h.tree.push_back(static_cast<std::int32_t>(pool_.size()));
-    pool_.push_back({c, i, u, depth + 1});
-  }
+  std::array<std::int32_t, 5> cells{};
+  std::size_t count = 0;
+  for (std::int32_t u : moves_.out(v)) cells[count++] = u;
+  cells[count++] = v;
+  rng_.shuffle(std::span<std::int32_t>(cells.data(), count));
+  for (std::size_t k = 0; k < count; ++k) append(h, Constraint{c, i, cells[k], depth + 1, -1});
 }
 
 void Search::pins_of(std::int32_t c, Pins& out) const {
   out.clear();
-  for (; c > 0; c = pool_[static_cast<std::size_t>(c)].parent) {
+  for (; c >= 0 && pool_[static_cast<std::size_t>(c)].who >= 0;
+       c = pool_[static_cast<std::size_t>(c)].parent) {
     out.emplace_back(pool_[static_cast<std::size_t>(c)].who, pool_[static_cast<std::size_t>(c)].where);
   }
   std::reverse(out.begin(), out.end());
@@ -200,6 +212,7 @@ LacamResult Search::run() {
   bool cut_by_steps = false;
   Config next;
   Pins pins;
+  const std::size_t n = goals_.size();
   while (!open.empty()) {
     if (stop_->time_up()) {
       res.status = PlanStatus::kTimeLimit;
@@ -213,19 +226,22 @@ LacamResult Search::run() {
     // A node at the step limit has no successors worth trying.
     const bool at_limit = stop_->max_steps() > 0 && h.depth + 1 > stop_->max_steps();
     cut_by_steps |= at_limit;
-    if (h.next_constraint == h.tree.size() || at_limit) {
-      std::vector<std::int32_t>().swap(h.tree);  // its memory back
-      h.next_constraint = 0;
+    if (h.next < 0 || at_limit) {
+      h.next = h.last = -1;
       open.pop_back();
       continue;
     }
-    const std::int32_t c = h.tree[h.next_constraint++];
+    const std::int32_t c = h.next;
+    h.next = pool_[static_cast<std::size_t>(c)].next;
+    if (h.next < 0) h.last = -1;
     branch(h, c);
     pins_of(c, pins);
     ++stats_.expansions;
-    if (!pibt_.step(h.config, pins, h.order, next)) continue;
+    if (!pibt_.step(Span(h.config, n), pins, Span(h.order, static_cast<std::size_t>(h.order_size)), next)) {
+      continue;
+    }
     const std::uint64_t key = hash_config(next);
-    if (Node* known = find(next, key)) {
+    if (Node* known = seen_.find(next.data(), n, key)) {
       ++stats_.revisits;
       // A shorter way to a known configuration (as LaCAM* rewires): h cannot descend from it,
       // since depths only fall towards the root, so the parent links stay a tree.
@@ -256,15 +272,15 @@ LacamResult Search::run() {
 LacamResult Search::extract(const Node* goal) const {
   LacamResult res;
   res.stats = stats_;
-  std::vector<const Config*> seq;
-  for (const Node* n = goal; n != nullptr; n = n->parent) seq.push_back(&n->config);
+  std::vector<const std::int32_t*> seq;
+  for (const Node* n = goal; n != nullptr; n = n->parent) seq.push_back(n->config);
   std::reverse(seq.begin(), seq.end());
   const std::size_t n = goals_.size();
   res.paths.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     auto& p = res.paths[i];
-    for (const Config* c : seq) {
-      const std::int32_t v = (*c)[i];
+    for (const std::int32_t* c : seq) {
+      const std::int32_t v = c[i];
       if (v == kGone) break;
       p.push_back(moves_.cell(v));
       if (opt_.variant == Variant::kVanish && v == goals_[i]) break;

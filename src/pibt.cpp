@@ -33,7 +33,8 @@ void Pibt::clear() {
   touched_.clear();
 }
 
-bool Pibt::step(const Config& from, std::span<const std::pair<std::int32_t, std::int32_t>> fixed,
+bool Pibt::step(std::span<const std::int32_t> from,
+                std::span<const std::pair<std::int32_t, std::int32_t>> fixed,
                 std::span<const std::int32_t> order, Config& to) {
   clear();
   const std::size_t n = goals_.size();

@@ -37,7 +37,7 @@ class Pibt {
   // constraints); the rest move by PIBT in `order` (highest priority first). Returns false when
   // the pins collide or a robot cannot be placed. Under kVanish a robot on its goal in `from`
   // is gone in `to`.
-  bool step(const Config& from, std::span<const std::pair<std::int32_t, std::int32_t>> fixed,
+  bool step(std::span<const std::int32_t> from, std::span<const std::pair<std::int32_t, std::int32_t>> fixed,
             std::span<const std::int32_t> order, Config& to);
 
  private:
