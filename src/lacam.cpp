@@ -17,30 +17,8 @@ namespace {
 using Pins = std::vector<std::pair<std::int32_t, std::int32_t>>;
 using Span = std::span<const std::int32_t>;
 
-// A constraint node: "robot `who` goes to `where`", on top of its parent's constraints (a
-// node's root constraint has who = -1: none). Kept in one pool as a linked list, so a child
-// costs 20 bytes instead of a copy of all its pins; `next` links the constraints a node still
-// has to try, breadth first.
-struct Constraint {
-  std::int32_t parent = -1;
-  std::int32_t who = -1;
-  std::int32_t where = -1;
-  std::int32_t depth = 0;
-  std::int32_t next = -1;
-};
-
-// A high-level node: a configuration, how it was reached, and the constraints still to try.
-// Its arrays live in the search's arenas (lacam_store.hpp), so the node itself owns no memory.
-struct Node {
-  const std::int32_t* config = nullptr;  // one cell per robot
-  const float* priority = nullptr;       // one per robot
-  const std::int32_t* order = nullptr;   // robots that still move, highest priority first
-  std::int32_t order_size = 0;
-  std::int32_t next = -1, last = -1;  // constraints still to try (pool ids), first and last
-  Node* parent = nullptr;
-  std::int64_t depth = 0;
-  std::uint64_t key = 0;  // hash_config(config)
-};
+using lacam::Constraint;
+using lacam::Node;
 
 std::uint64_t hash_config(Span c) {
   std::uint64_t h = 0x9E3779B97F4A7C15ULL ^ c.size();
@@ -53,8 +31,8 @@ std::uint64_t hash_config(Span c) {
 
 class Search {
  public:
-  Search(const RoutingGraph& graph, const std::vector<Cell>& starts, const std::vector<Cell>& goals,
-         const LacamOptions& options, const Termination& stop);
+  Search(lacam::Store& store, const RoutingGraph& graph, const std::vector<Cell>& starts,
+         const std::vector<Cell>& goals, const LacamOptions& options, const Termination& stop);
   LacamResult run();
 
  private:
@@ -67,11 +45,8 @@ class Search {
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
   LacamResult extract(const Node* goal) const;
-  // Memory held: the arenas, the table, the constraint pool and the distance tables.
-  std::size_t bytes_used() const {
-    return nodes_.bytes() + cells_.bytes() + priorities_.bytes() + seen_.bytes() +
-           pool_.capacity() * sizeof(Constraint) + dist_.bytes();
-  }
+  // Memory held: the store's blocks in use and the distance tables.
+  std::size_t bytes_used() const { return store_.bytes() + dist_.bytes(); }
 
   const Termination* stop_;
   LacamOptions opt_;
@@ -81,16 +56,13 @@ class Search {
   GoalDistances dist_;
   Pibt pibt_;
   Rng rng_;
-  lacam::BlockArena<Node> nodes_{4096};
-  lacam::BlockArena<std::int32_t> cells_{1 << 18};  // configurations and orders
-  lacam::BlockArena<float> priorities_{1 << 17};
-  lacam::NodeTable<Node> seen_;
-  std::vector<Constraint> pool_;
+  lacam::Store& store_;
+  std::vector<Constraint>& pool_;
   LacamStats stats_;
 };
 
-Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts, const std::vector<Cell>& goals,
-               const LacamOptions& options, const Termination& stop)
+Search::Search(lacam::Store& store, const RoutingGraph& graph, const std::vector<Cell>& starts,
+               const std::vector<Cell>& goals, const LacamOptions& options, const Termination& stop)
     : stop_(&stop),
       opt_(options),
       moves_(graph),
@@ -107,7 +79,11 @@ Search::Search(const RoutingGraph& graph, const std::vector<Cell>& starts, const
       }()),
       dist_(moves_, goals_, options.variant == Variant::kStay ? options.goal_penalty : 0),
       pibt_(moves_, dist_, goals_, options.variant, options.seed),
-      rng_(options.seed ^ 0x5DEECE66DULL) {}
+      rng_(options.seed ^ 0x5DEECE66DULL),
+      store_(store),
+      pool_(store.pool) {
+  store_.reset();
+}
 
 bool Search::is_goal(const std::int32_t* c) const {
   const bool partial = !opt_.required.empty();
@@ -124,16 +100,16 @@ bool Search::is_goal(const std::int32_t* c) const {
 }
 
 Node* Search::make_node(Span c, std::uint64_t key, Node* parent) {
-  Node& h = *nodes_.take(1);
+  Node& h = *store_.nodes.take(1);
   h = Node{};
   const std::size_t n = c.size();
   h.parent = parent;
   h.depth = parent ? parent->depth + 1 : 0;
   h.key = key;
-  float* priority = priorities_.take(n);
-  std::int32_t* config = cells_.take(n);
+  float* priority = store_.priorities.take(n);
+  std::int32_t* config = store_.cells.take(n);
   std::copy(c.begin(), c.end(), config);
-  std::int32_t* order = cells_.take(n);
+  std::int32_t* order = store_.cells.take(n);
   std::int32_t moving = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (parent == nullptr) {  // the start: farther robots first, below any earned priority
@@ -154,7 +130,7 @@ Node* Search::make_node(Span c, std::uint64_t key, Node* parent) {
   h.order = order;
   h.order_size = moving;
   append(h, Constraint{});  // the root constraint: none
-  seen_.insert(&h);
+  store_.seen.insert(&h);
   ++stats_.nodes;
   return &h;
 }
@@ -241,7 +217,7 @@ LacamResult Search::run() {
       continue;
     }
     const std::uint64_t key = hash_config(next);
-    if (Node* known = seen_.find(next.data(), n, key)) {
+    if (Node* known = store_.seen.find(next.data(), n, key)) {
       ++stats_.revisits;
       // A shorter way to a known configuration (as LaCAM* rewires): h cannot descend from it,
       // since depths only fall towards the root, so the parent links stay a tree.
@@ -291,10 +267,17 @@ LacamResult Search::extract(const Node* goal) const {
 
 }  // namespace
 
+LacamResult lacam_solve_in(lacam::Store& store, const RoutingGraph& graph, const std::vector<Cell>& starts,
+                           const std::vector<Cell>& goals, const LacamOptions& options,
+                           const Termination& stop) {
+  return Search(store, graph, starts, goals, options, stop).run();
+}
+
 LacamResult lacam_solve(const RoutingGraph& graph, const std::vector<Cell>& starts,
                         const std::vector<Cell>& goals, const LacamOptions& options,
                         const Termination& stop) {
-  return Search(graph, starts, goals, options, stop).run();
+  lacam::Store store;
+  return lacam_solve_in(store, graph, starts, goals, options, stop);
 }
 
 }  // namespace tracs

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "lacam_store.hpp"
 #include "tracs/lacam.hpp"
 
 namespace tracs {
@@ -39,9 +40,9 @@ void account(FinishReport& rep, const LacamResult& res) {
 
 }  // namespace
 
-FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell>& goals,
-                               std::vector<std::vector<Cell>>& paths, const LacamOptions& options,
-                               const Termination& stop) {
+FinishReport finish_with_lacam_in(lacam::Store& store, const RoutingGraph& graph,
+                                  const std::vector<Cell>& goals, std::vector<std::vector<Cell>>& paths,
+                                  const LacamOptions& options, const Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   FinishReport rep;
   const std::size_t n = goals.size();
@@ -87,7 +88,7 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
       seconds = std::max(
           1e-6, std::chrono::duration<double>(*stop.deadline() - std::chrono::steady_clock::now()).count());
     }
-    LacamResult res = lacam_solve(graph, here, goals, stage, Termination(seconds, left_steps));
+    LacamResult res = lacam_solve_in(store, graph, here, goals, stage, Termination(seconds, left_steps));
     account(rep, res);
     rep.status = res.status;
     if (res.status != PlanStatus::kSolved) break;
@@ -101,6 +102,13 @@ FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell
   rep.steps = last_step(paths) - rep.from_step;
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return rep;
+}
+
+FinishReport finish_with_lacam(const RoutingGraph& graph, const std::vector<Cell>& goals,
+                               std::vector<std::vector<Cell>>& paths, const LacamOptions& options,
+                               const Termination& stop) {
+  lacam::Store store;  // the stages reuse one search's blocks
+  return finish_with_lacam_in(store, graph, goals, paths, options, stop);
 }
 
 }  // namespace tracs

@@ -2,7 +2,9 @@
 // pointers. A search keeps up to millions of nodes; with one heap block per vector of each node,
 // freeing them took seconds after a search that ended at its deadline (stress seed 661: 1.1 s
 // for 333,605 nodes on a loaded machine) and malloc was a third of the search's time. Here a
-// search frees a few large blocks.
+// search frees a few large blocks, and the stages of one finish (lacam_finish.cpp) reuse them:
+// fresh blocks for every stage cost page faults (warehouse-10-20-10-2-1 random-7, N=500: the
+// finishing search took 605 ms instead of 287 ms: the blocks of each search were fresh pages).
 #pragma once
 
 #include <algorithm>
@@ -10,6 +12,8 @@
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include "tracs/lacam.hpp"
 
 namespace tracs::lacam {
 
@@ -21,22 +25,42 @@ class BlockArena {
   explicit BlockArena(std::size_t block) : block_(block) {}
 
   T* take(std::size_t count) {
-    if (blocks_.empty() || used_ + count > capacity_) {
-      capacity_ = std::max(block_, count);
-      blocks_.emplace_back(new T[capacity_]);
-      bytes_ += capacity_ * sizeof(T);
-      used_ = 0;
-    }
-    T* p = blocks_.back().get() + used_;
+    if (open_ == 0 || used_ + count > blocks_[open_ - 1].size) open_next(count);
+    T* p = blocks_[open_ - 1].data.get() + used_;
     used_ += count;
     return p;
   }
+  // Everything handed out is free again; the blocks stay for the next search.
+  void reset() {
+    open_ = 0;
+    used_ = 0;
+    bytes_ = 0;
+  }
+  // Bytes of the blocks in use since the last reset.
   std::size_t bytes() const { return bytes_; }
 
  private:
+  struct Block {
+    std::unique_ptr<T[]> data;
+    std::size_t size = 0;
+  };
+  // The next kept block, or a new one (in place of a kept block too small for `count`).
+  void open_next(std::size_t count) {
+    const std::size_t size = std::max(block_, count);
+    if (open_ == blocks_.size()) {
+      blocks_.push_back({std::unique_ptr<T[]>(new T[size]), size});
+    } else if (blocks_[open_].size < count) {
+      blocks_[open_] = {std::unique_ptr<T[]>(new T[size]), size};
+    }
+    bytes_ += blocks_[open_].size * sizeof(T);
+    ++open_;
+    used_ = 0;
+  }
+
   std::size_t block_;
-  std::size_t capacity_ = 0, used_ = 0, bytes_ = 0;
-  std::vector<std::unique_ptr<T[]>> blocks_;
+  std::size_t open_ = 0;  // blocks in use since the last reset; the last of them is filling
+  std::size_t used_ = 0, bytes_ = 0;
+  std::vector<Block> blocks_;
 };
 
 // Open addressing with linear probing over pointers to nodes that carry their key (`key`) and
@@ -58,6 +82,10 @@ class NodeTable {
     ++count_;
   }
   std::size_t bytes() const { return slots_.size() * sizeof(Node*); }
+  void clear() {
+    std::fill(slots_.begin(), slots_.end(), nullptr);
+    count_ = 0;
+  }
 
  private:
   std::size_t mask() const { return slots_.size() - 1; }
@@ -78,4 +106,61 @@ class NodeTable {
   std::size_t count_ = 0;
 };
 
+// A constraint node: "robot `who` goes to `where`", on top of its parent's constraints (a
+// node's root constraint has who = -1: none). Kept in one pool as a linked list, so a child
+// costs 20 bytes instead of a copy of all its pins; `next` links the constraints a node still
+// has to try, breadth first.
+struct Constraint {
+  std::int32_t parent = -1;
+  std::int32_t who = -1;
+  std::int32_t where = -1;
+  std::int32_t depth = 0;
+  std::int32_t next = -1;
+};
+
+// A high-level node: a configuration, how it was reached, and the constraints still to try.
+// Its arrays live in the store's arenas, so the node itself owns no memory.
+struct Node {
+  const std::int32_t* config = nullptr;  // one cell per robot
+  const float* priority = nullptr;       // one per robot
+  const std::int32_t* order = nullptr;   // robots that still move, highest priority first
+  std::int32_t order_size = 0;
+  std::int32_t next = -1, last = -1;  // constraints still to try (pool ids), first and last
+  Node* parent = nullptr;
+  std::int64_t depth = 0;
+  std::uint64_t key = 0;  // hash of config
+};
+
+// Everything a search allocates per node. One store serves searches one after another.
+struct Store {
+  BlockArena<Node> nodes{4096};
+  BlockArena<std::int32_t> cells{1 << 18};  // configurations and orders
+  BlockArena<float> priorities{1 << 17};
+  NodeTable<Node> seen;
+  std::vector<Constraint> pool;
+
+  void reset() {
+    nodes.reset();
+    cells.reset();
+    priorities.reset();
+    seen.clear();
+    pool.clear();
+  }
+  std::size_t bytes() const {
+    return nodes.bytes() + cells.bytes() + priorities.bytes() + seen.bytes() +
+           pool.capacity() * sizeof(Constraint);
+  }
+};
+
 }  // namespace tracs::lacam
+
+namespace tracs {
+// lacam_solve and finish_with_lacam (lacam.hpp) in a store that the caller keeps and passes
+// from one search to the next: the planner keeps one for all the searches of a solve().
+LacamResult lacam_solve_in(lacam::Store& store, const RoutingGraph& graph, const std::vector<Cell>& starts,
+                           const std::vector<Cell>& goals, const LacamOptions& options,
+                           const Termination& stop);
+FinishReport finish_with_lacam_in(lacam::Store& store, const RoutingGraph& graph,
+                                  const std::vector<Cell>& goals, std::vector<std::vector<Cell>>& paths,
+                                  const LacamOptions& options, const Termination& stop);
+}  // namespace tracs

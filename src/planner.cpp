@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "lacam_store.hpp"
 #include "tracs/peak_memory.hpp"
 #include "tracs/validator.hpp"
 
@@ -54,10 +55,11 @@ std::size_t read_finish(const Instance& inst, Variant variant, const std::vector
 // reachable from where a scheduler run stopped, another run would most likely stop in an
 // equally closed space; this search either solves the instance or proves it has no plan.
 // True when it did one of those (`out` then holds the result); `report` says how it went.
-bool search_from_start(const RoutingGraph& graph, const Instance& inst, const LacamOptions& lo,
-                       const Termination& stop, ScheduleResult& out, FinishReport& report) {
+bool search_from_start(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                       const LacamOptions& lo, const Termination& stop, ScheduleResult& out,
+                       FinishReport& report) {
   const Clock::time_point t0 = Clock::now();
-  LacamResult r = lacam_solve(graph, inst.starts, inst.goals, lo, stop);
+  LacamResult r = lacam_solve_in(store, graph, inst.starts, inst.goals, lo, stop);
   report.used = true;
   report.status = r.status;
   report.stats = r.stats;
@@ -87,12 +89,13 @@ bool search_from_start(const RoutingGraph& graph, const Instance& inst, const La
 // Under the automatic step limit it runs without one: its first plans are long (10,344 steps
 // on that 12x11 map), and a plan is never longer than the configurations the memory bound
 // lets it keep. A step limit the caller set holds.
-void search_last(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                 const Termination& stop, ScheduleResult& best, FinishReport& report) {
+void search_last(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                 const PlanOptions& options, const Termination& stop, ScheduleResult& best,
+                 FinishReport& report) {
   LacamOptions lo = search_options(options);
   lo.max_nodes = std::numeric_limits<std::size_t>::max();
   const Termination bound = options.max_steps > 0 ? stop : stop.without_step_limit();
-  if (search_from_start(graph, inst, lo, bound, best, report)) return;
+  if (search_from_start(store, graph, inst, lo, bound, best, report)) return;
   best.message += fmt::format("; the configuration search from the start ended {} after {} nodes",
                               to_string(report.status), report.stats.nodes);
   if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
@@ -100,9 +103,11 @@ void search_last(const RoutingGraph& graph, const Instance& inst, const PlanOpti
 
 // LaCAM from where the scheduler stopped; on success the run is solved and the finish steps
 // are read off the joined paths (stay: the last arrival; vanish: the step on the goal).
-void finish_by_search(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                      const Termination& stop, ScheduleResult& sched, FinishReport& report) {
-  report = finish_with_lacam(graph, inst.goals, sched.solution.paths, search_options(options), stop);
+void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                      const PlanOptions& options, const Termination& stop, ScheduleResult& sched,
+                      FinishReport& report) {
+  report =
+      finish_with_lacam_in(store, graph, inst.goals, sched.solution.paths, search_options(options), stop);
   if (!report.used) return;
   // A failed search still leaves a longer valid prefix: finish steps from the joined paths.
   const std::size_t left = read_finish(inst, options.variant, sched.solution.paths, sched.finish);
@@ -143,9 +148,9 @@ std::ptrdiff_t count_unfinished(const ScheduleResult& r) {
 }
 
 // One run of safe parking from the start; what it leaves unfinished goes to the search.
-ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                         const ParkingOptions& po, const Termination& stop, ParkingReport& parking,
-                         FinishReport& report) {
+ScheduleResult park_once(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                         const PlanOptions& options, const ParkingOptions& po, const Termination& stop,
+                         ParkingReport& parking, FinishReport& report) {
   ScheduleResult sched;
   sched.solution.variant = options.variant;
   parking = park_with_pibt(graph, inst.starts, inst.goals, po, stop, sched.solution.paths);
@@ -162,7 +167,7 @@ ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const 
       fmt::format("{}: safe parking released {} of {} robots in {} steps ({})", to_string(parking.status),
                   parking.parked, inst.size(), parking.steps, parking.stall);
   if (parking.status == PlanStatus::kNoProgress && options.finish_with_search) {
-    finish_by_search(graph, inst, options, stop, sched, report);
+    finish_by_search(store, graph, inst, options, stop, sched, report);
   }
   return sched;
 }
@@ -170,8 +175,9 @@ ScheduleResult park_once(const RoutingGraph& graph, const Instance& inst, const 
 // Up to options.parking_tries runs with seeds seed, seed + 1, ...: the few robots one run
 // leaves depend on PIBT's tie-breaks, and another run often leaves a set the search finishes
 // (81x125 preset, N=600, seed 3: five of eight seeds solved).
-ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                               const Termination& stop, ParkingReport& parking, FinishReport& report) {
+ScheduleResult park_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                               const PlanOptions& options, const Termination& stop, ParkingReport& parking,
+                               FinishReport& report) {
   ScheduleResult best;
   const int tries = std::max(1, options.parking_tries);
   for (int k = 0; k < tries; ++k) {
@@ -180,7 +186,7 @@ ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, 
     po.seed += static_cast<std::uint64_t>(k);
     ParkingReport pr;
     FinishReport fr;
-    ScheduleResult sched = park_once(graph, inst, options, po, stop, pr, fr);
+    ScheduleResult sched = park_once(store, graph, inst, options, po, stop, pr, fr);
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
       best = std::move(sched);
       parking = pr;
@@ -192,7 +198,7 @@ ScheduleResult park_and_finish(const RoutingGraph& graph, const Instance& inst, 
   return best;
 }
 
-ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& inst,
+ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
                                    std::vector<std::vector<Cell>> routes, FinishReport& report) {
   SchedulerOptions so = options.scheduler;
@@ -204,7 +210,7 @@ ScheduleResult schedule_and_finish(const RoutingGraph& graph, const Instance& in
   }
   ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
   if (sched.status == PlanStatus::kNoProgress && options.finish_with_search) {
-    finish_by_search(graph, inst, options, stop, sched, report);
+    finish_by_search(store, graph, inst, options, stop, sched, report);
   }
   return sched;
 }
@@ -262,6 +268,7 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
   ScheduleResult best;
+  lacam::Store store;  // every search of this solve() reuses its blocks
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) break;
     const std::optional<PlanOptions> changed = attempt_options(options, k);
@@ -271,8 +278,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     FinishReport report;
     ScheduleResult sched =
         k == kParkingAttempt
-            ? park_and_finish(graph, inst, a, stop, res.metrics.parking, report)
-            : schedule_and_finish(graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
+            ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
+            : schedule_and_finish(store, graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
     report.attempt = k;
     ++res.metrics.attempts;
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
@@ -281,13 +288,14 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     }
     if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
     if (report.used && report.status == PlanStatus::kNoRoute) {
-      search_from_start(graph, inst, search_options(options), stop, best, res.metrics.last_search);
+      search_from_start(store, graph, inst, search_options(options), stop, best, res.metrics.last_search);
       break;
     }
   }
+  // (After a search from the starts that ended on its node bound, too.)
   if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search &&
-      !res.metrics.last_search.used && !stop.time_up()) {
-    search_last(graph, inst, options, stop, best, res.metrics.last_search);
+      !stop.time_up()) {
+    search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
   }
   res.status = best.status;
   res.message = std::move(best.message);
