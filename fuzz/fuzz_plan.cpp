@@ -85,6 +85,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Keep each run short on these tiny maps: the configuration search's cost grows faster than
   // its node count (20,000 nodes on a full 4x4 ring took 5 s under the sanitizers).
   opt.lacam.max_nodes = 1000;
+  // The last search from the starts has no node bound, only memory and time: a small memory
+  // bound keeps it well inside the time limit, so that kTimeLimit still means a hang.
+  opt.lacam.max_memory_mb = 2;
 
   const tracs::BuiltGraph built = tracs::build_routing_graph(grid);
   const tracs::PlanResult res = tracs::solve(built, inst, opt);
