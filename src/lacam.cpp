@@ -57,7 +57,6 @@ class Search {
   Pibt pibt_;
   Rng rng_;
   lacam::Store& store_;
-  std::vector<Constraint>& pool_;
   LacamStats stats_;
 };
 
@@ -80,8 +79,7 @@ Search::Search(lacam::Store& store, const RoutingGraph& graph, const std::vector
       dist_(moves_, goals_, options.variant == Variant::kStay ? options.goal_penalty : 0),
       pibt_(moves_, dist_, goals_, options.variant, options.seed),
       rng_(options.seed ^ 0x5DEECE66DULL),
-      store_(store),
-      pool_(store.pool) {
+      store_(store) {
   store_.reset();
 }
 
@@ -136,19 +134,19 @@ Node* Search::make_node(Span c, std::uint64_t key, Node* parent) {
 }
 
 void Search::append(Node& h, const Constraint& c) {
-  const auto id = static_cast<std::int32_t>(pool_.size());
-  pool_.push_back(c);
+  const auto id = static_cast<std::int32_t>(store_.pool.size());
+  store_.pool.push_back(c);
   if (h.last < 0) {
     h.next = id;
   } else {
-    pool_[static_cast<std::size_t>(h.last)].next = id;
+    store_.pool[static_cast<std::size_t>(h.last)].next = id;
   }
   h.last = id;
 }
 
 // Children of a constraint node: pin the next robot in the order to each of its cells.
 void Search::branch(Node& h, std::int32_t c) {
-  const std::int32_t depth = pool_[static_cast<std::size_t>(c)].depth;
+  const std::int32_t depth = store_.pool[static_cast<std::size_t>(c)].depth;
   if (depth >= h.order_size) return;
   const std::int32_t i = h.order[depth];
   const std::int32_t v = h.config[i];
@@ -162,9 +160,10 @@ void Search::branch(Node& h, std::int32_t c) {
 
 void Search::pins_of(std::int32_t c, Pins& out) const {
   out.clear();
-  for (; c >= 0 && pool_[static_cast<std::size_t>(c)].who >= 0;
-       c = pool_[static_cast<std::size_t>(c)].parent) {
-    out.emplace_back(pool_[static_cast<std::size_t>(c)].who, pool_[static_cast<std::size_t>(c)].where);
+  for (; c >= 0 && store_.pool[static_cast<std::size_t>(c)].who >= 0;
+       c = store_.pool[static_cast<std::size_t>(c)].parent) {
+    out.emplace_back(store_.pool[static_cast<std::size_t>(c)].who,
+                     store_.pool[static_cast<std::size_t>(c)].where);
   }
   std::reverse(out.begin(), out.end());
 }
@@ -208,7 +207,7 @@ LacamResult Search::run() {
       continue;
     }
     const std::int32_t c = h.next;
-    h.next = pool_[static_cast<std::size_t>(c)].next;
+    h.next = store_.pool[static_cast<std::size_t>(c)].next;
     if (h.next < 0) h.last = -1;
     branch(h, c);
     pins_of(c, pins);
