@@ -32,6 +32,7 @@ struct PlanArgs {
   std::string at_goal = "stay";
   std::string finisher = "search";
   std::string last_search = "on";
+  std::string staging = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -76,6 +77,7 @@ int run_plan(PlanArgs& args) {
   args.options.variant = *parse_variant(args.at_goal);
   args.options.finish_with_search = args.finisher == "search";
   args.options.last_search = args.last_search == "on";
+  args.options.stage = args.staging == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -86,12 +88,13 @@ int run_plan(PlanArgs& args) {
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} parking={}\n",
+      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} parking={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished)
                       : std::string("unused"),
+      m.staging.used ? std::string(to_string(m.staging.status)) : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
                      : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
@@ -169,9 +172,9 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0, 1'000'000'000))
       ->capture_default_str();
   cmd->add_option("--attempts", args->options.attempts,
-                  "stay: attempts before giving up, 1 to 5: scheduler runs (each with one setting "
-                  "changed), then safe parking from the start")
-      ->check(CLI::Range(1, 5))
+                  "stay: attempts before giving up, 1 to 6: the scheduler, staging through holding cells, "
+                  "three scheduler runs with one setting changed each, then safe parking from the start")
+      ->check(CLI::Range(1, 6))
       ->capture_default_str();
   cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
                   "configurations the search may keep before it gives up")
@@ -180,6 +183,12 @@ void add_plan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--last-search", args->last_search,
                   "when every attempt ends unsolved: the search from the starts with the time left, "
                   "bounded by memory instead of --search-nodes")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option(
+         "--staging", args->staging,
+         "stay: the attempt that plans starts -> holding cells in the open areas and goals -> holding "
+         "cells on the reversed graph, then joins the two")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");

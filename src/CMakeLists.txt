@@ -30,8 +30,10 @@ add_library(tracs
   parking_release.cpp
   parking_stall.cpp
   pibt.cpp
+  plan_compression.cpp
   plan_metrics.cpp
   planner.cpp
+  planner_staging.cpp
   routing_graph.cpp
   scen_io.cpp
   scheduler_admission.cpp
@@ -41,6 +43,7 @@ add_library(tracs
   scheduler_resolve.cpp
   scheduler_watchdog.cpp
   solution.cpp
+  staging.cpp
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp

@@ -45,6 +45,7 @@ class Search {
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
   LacamResult extract(const Node* goal) const;
+  LacamResult out_of_room(LacamResult& res) const;  // the node or memory bound was reached
   // Memory held: the store's blocks in use and the distance tables.
   std::size_t bytes_used() const { return store_.bytes() + dist_.bytes(); }
 
@@ -77,7 +78,7 @@ Search::Search(lacam::Store& store, const RoutingGraph& graph, const std::vector
         return c;
       }()),
       dist_(moves_, goals_, options.variant == Variant::kStay ? options.goal_penalty : 0),
-      pibt_(moves_, dist_, goals_, options.variant, options.seed),
+      pibt_(moves_, dist_, goals_, options.variant, options.seed, options.swap),
       rng_(options.seed ^ 0x5DEECE66DULL),
       store_(store) {
   store_.reset();
@@ -206,6 +207,9 @@ LacamResult Search::run() {
       open.pop_back();
       continue;
     }
+    // Memory at every expansion (revisits and failed steps add constraints but no node), the
+    // node bound where a node is made.
+    if (bytes_used() >= max_bytes) return out_of_room(res);
     const std::int32_t c = h.next;
     h.next = store_.pool[static_cast<std::size_t>(c)].next;
     if (h.next < 0) h.last = -1;
@@ -227,13 +231,7 @@ LacamResult Search::run() {
       open.push_back(known);
       continue;
     }
-    if (stats_.nodes >= opt_.max_nodes || bytes_used() >= max_bytes) {
-      res.status = PlanStatus::kNoProgress;
-      res.message = fmt::format("no_progress: the configuration search kept {} nodes ({} MB) without a plan",
-                                stats_.nodes, bytes_used() >> 20);
-      res.stats = stats_;
-      return res;
-    }
+    if (stats_.nodes >= opt_.max_nodes) return out_of_room(res);
     open.push_back(make_node(next, key, &h));
   }
   res.status = cut_by_steps ? PlanStatus::kStepLimit : PlanStatus::kNoRoute;
@@ -242,6 +240,14 @@ LacamResult Search::run() {
                     : std::string("no_route: no configuration sequence brings every robot to its goal");
   res.stats = stats_;
   return res;
+}
+
+LacamResult Search::out_of_room(LacamResult& res) const {
+  res.status = PlanStatus::kNoProgress;
+  res.message = fmt::format("no_progress: the configuration search kept {} nodes ({} MB) without a plan",
+                            stats_.nodes, bytes_used() >> 20);
+  res.stats = stats_;
+  return std::move(res);
 }
 
 LacamResult Search::extract(const Node* goal) const {

@@ -106,6 +106,31 @@ class NodeTable {
   std::size_t count_ = 0;
 };
 
+// An array that grows in fixed chunks, kept across clear(). A doubling vector copied the whole
+// constraint pool on growth: at 512 MB that one copy, with the page faults of a fresh 1 GB,
+// took about a second past the deadline (stress seed 525, killed as hung).
+template <class T>
+class ChunkedPool {
+ public:
+  static constexpr std::size_t kShift = 16;
+  static constexpr std::size_t kChunk = std::size_t{1} << kShift;
+
+  std::size_t size() const { return size_; }
+  T& operator[](std::size_t k) { return chunks_[k >> kShift][k & (kChunk - 1)]; }
+  const T& operator[](std::size_t k) const { return chunks_[k >> kShift][k & (kChunk - 1)]; }
+  void push_back(const T& x) {
+    if ((size_ >> kShift) == chunks_.size()) chunks_.push_back(std::make_unique<T[]>(kChunk));
+    (*this)[size_++] = x;
+  }
+  void clear() { size_ = 0; }
+  // Bytes of the chunks in use since the last clear().
+  std::size_t bytes() const { return ((size_ + kChunk - 1) >> kShift) * kChunk * sizeof(T); }
+
+ private:
+  std::vector<std::unique_ptr<T[]>> chunks_;
+  std::size_t size_ = 0;
+};
+
 // A constraint node: "robot `who` goes to `where`", on top of its parent's constraints (a
 // node's root constraint has who = -1: none). Kept in one pool as a linked list, so a child
 // costs 20 bytes instead of a copy of all its pins; `next` links the constraints a node still
@@ -137,7 +162,7 @@ struct Store {
   BlockArena<std::int32_t> cells{1 << 18};  // configurations and orders
   BlockArena<float> priorities{1 << 17};
   NodeTable<Node> seen;
-  std::vector<Constraint> pool;
+  ChunkedPool<Constraint> pool;
 
   void reset() {
     nodes.reset();
@@ -147,8 +172,7 @@ struct Store {
     pool.clear();
   }
   std::size_t bytes() const {
-    return nodes.bytes() + cells.bytes() + priorities.bytes() + seen.bytes() +
-           pool.capacity() * sizeof(Constraint);
+    return nodes.bytes() + cells.bytes() + priorities.bytes() + seen.bytes() + pool.bytes();
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include "parking_state.hpp"
 #include "pibt_rank.hpp"
+#include "pibt_swap.hpp"
 
 namespace tracs::parking {
 
@@ -56,7 +57,13 @@ bool SafeParking::push(std::int32_t i) {
     }
   }
   if (closed) cand.cost[cand.count - 1] = kClosed;  // waiting at the door would block the way in
-  const std::array<std::size_t, 5> idx = rank_candidates(cand, occ_, tie_);
+  std::array<std::size_t, 5> idx = rank_candidates(cand, occ_, tie_);
+  std::int32_t pull = -1;
+  if (opt_.swap) {
+    const auto dist = [this](std::int32_t r, std::int32_t c) { return cost(static_cast<std::size_t>(r), c); };
+    pull = SwapRule(*moves_, occ_, goal_, next_, dist, &blocked_).partner(i, v, cand.cell[idx[0]]);
+    if (pull >= 0) std::reverse(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(cand.count));
+  }
   for (std::size_t c = 0; c < cand.count; ++c) {
     const std::int32_t u = cand.cell[idx[c]];
     if (u != v && cand.cost[idx[c]] >= kClosed) continue;
@@ -64,8 +71,14 @@ bool SafeParking::push(std::int32_t i) {
     const std::int32_t j = occ_[u];
     if (j >= 0 && next_[j] == v) continue;  // would swap with j
     claim_cell(u);
-    if (j < 0 || u == v) return true;
-    if (next_[j] == -1 && !push(j)) continue;  // j could not make way: try the next cell
+    if (j >= 0 && u != v && next_[j] == -1 && !push(j)) continue;  // j could not make way
+    // The pulled robot follows into v, if the rules let it in.
+    if (c == 0 && pull >= 0 && next_[pull] == -1 && occ_next_[v] < 0 &&
+        cost(static_cast<std::size_t>(pull), v) < kClosed) {
+      if (bwd_[pos_[pull]] && !bwd_[v]) ++pocket_load_[pocket_[v]];
+      next_[pull] = v;
+      occ_next_[v] = pull;
+    }
     return true;
   }
   next_[i] = v;

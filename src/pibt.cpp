@@ -4,6 +4,7 @@
 #include <array>
 
 #include "pibt_rank.hpp"
+#include "pibt_swap.hpp"
 
 namespace tracs {
 namespace {
@@ -11,11 +12,12 @@ constexpr std::uint32_t kDemanded = GoalDistances::kUnreachable - 1;
 }  // namespace
 
 Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals, Variant variant,
-           std::uint64_t seed)
+           std::uint64_t seed, bool swap)
     : moves_(&moves),
       dist_(&dist),
       goals_(std::move(goals)),
       variant_(variant),
+      swap_(swap),
       rng_(seed),
       occ_now_(static_cast<std::size_t>(moves.size()), -1),
       occ_next_(static_cast<std::size_t>(moves.size()), -1),
@@ -130,7 +132,20 @@ bool Pibt::push(std::int32_t i) {
     const std::int32_t u = cand.cell[c];
     if (u == goals_[i] && u != v && demand_[u] == stamp_ && demand_[v] != stamp_) cand.cost[c] = kDemanded;
   }
-  const std::array<std::size_t, 5> idx = rank_candidates(cand, occ_now_, tie_);
+  std::array<std::size_t, 5> idx = rank_candidates(cand, occ_now_, tie_);
+  const auto dist = [this](std::int32_t r, std::int32_t c) {
+    return dist_->get(static_cast<std::size_t>(r), c);
+  };
+  const std::int32_t pull =
+      swap_ ? SwapRule(*moves_, occ_now_, goals_, next_, dist).partner(i, v, cand.cell[idx[0]]) : -1;
+  if (pull >= 0) std::reverse(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(cand.count));
+  // After i's first choice succeeded: the robot it pulls takes i's cell.
+  const auto pull_in = [&](std::size_t c) {
+    if (c != 0 || pull < 0 || next_[pull] != -1 || occ_next_[v] >= 0) return;
+    next_[pull] = v;
+    occ_next_[v] = pull;
+    touched_.push_back(v);
+  };
   for (std::size_t c = 0; c < cand.count; ++c) {
     const std::int32_t u = cand.cell[idx[c]];
     if (cand.cost[idx[c]] == GoalDistances::kUnreachable) continue;
@@ -140,8 +155,8 @@ bool Pibt::push(std::int32_t i) {
     next_[i] = u;
     occ_next_[u] = i;
     touched_.push_back(u);
-    if (j < 0 || u == v) return true;
-    if (next_[j] == -1 && !push(j)) continue;  // j could not make way: try the next cell
+    if (j >= 0 && u != v && next_[j] == -1 && !push(j)) continue;  // j could not make way
+    pull_in(c);
     return true;
   }
   // Nowhere to go: stay (a robot that pushed us will try its next choice).

@@ -94,6 +94,14 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                       {"nodes", l.stats.nodes},
                       {"revisits", l.stats.revisits},
                       {"ms", l.ms}};
+  const StagingReport& st = m.staging;
+  j["staging"] = {{"used", st.used},
+                  {"status", std::string(to_string(st.status))},
+                  {"holding_cells", st.holding_cells},
+                  {"forward_steps", st.forward_steps},
+                  {"backward_steps", st.backward_steps},
+                  {"compressed", st.compressed},
+                  {"ms", st.ms}};
   const ParkingReport& p = m.parking;
   j["parking"] = {{"used", p.used},
                   {"tries", p.tries},
@@ -133,6 +141,8 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
           {"last_search", o.last_search},
+          {"staging", o.stage},
+          {"staging_period", o.staging.period},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

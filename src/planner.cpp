@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "lacam_store.hpp"
+#include "planner_staging.hpp"
 #include "tracs/peak_memory.hpp"
 #include "tracs/validator.hpp"
 
@@ -123,23 +124,43 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
   if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
 }
 
-// Attempts 1-3 of a stay run re-run the scheduler with one setting changed: its stuck states
-// differ, and the search finishes different ones (warehouse-10-20-10-2-1, N=500, random-1..25:
-// each setting alone ends 16-18 runs solved, the four in this order 24). Attempt 4 is safe
-// parking from the start, then the search (18 of those 25 alone, random-15 among them).
-constexpr int kAttemptKinds = 5;
-constexpr int kParkingAttempt = 4;
+// The attempts of a stay run, in order. The scheduler re-runs with one setting changed: its
+// stuck states differ, and the search finishes different ones (warehouse-10-20-10-2-1, N=500,
+// random-1..25: each setting alone ends 16-18 runs solved, the four in this order 24).
+// Staging through holding cells comes second: where the map has open areas it solves what the
+// others do not (N=1000 there: 25 of 25, the others none), in well under a second, while a
+// scheduler re-run at that density can take most of a minute (81x125 preset, N=1111, seed 2:
+// 50 s with lookahead 4). Safe parking from the start, then the search, is the last (18 of the
+// 25 at N=500 alone).
+enum class Attempt { kScheduler, kStaging, kLookahead, kNoGoalAvoidance, kParkPenalty, kParking };
+constexpr std::array<Attempt, 6> kAttemptOrder = {Attempt::kScheduler,   Attempt::kStaging,
+                                                  Attempt::kLookahead,   Attempt::kNoGoalAvoidance,
+                                                  Attempt::kParkPenalty, Attempt::kParking};
+constexpr int kAttemptKinds = static_cast<int>(kAttemptOrder.size());
 
-// The options of attempt k, or nothing when its change is already in `base` (the run would
-// repeat an earlier one exactly).
-std::optional<PlanOptions> attempt_options(const PlanOptions& base, int k) {
+// The options of an attempt, or nothing when it would repeat an earlier one exactly (its
+// change is already in `base`) or is switched off.
+std::optional<PlanOptions> attempt_options(const PlanOptions& base, Attempt kind) {
   PlanOptions o = base;
-  if (k == 1) o.scheduler.lookahead = 4;
-  if (k == 2) o.avoid_goals = false;
-  if (k == 3) o.scheduler.park_penalty = 8;
-  const bool same = (k == 1 && base.scheduler.lookahead == 4) || (k == 2 && !base.avoid_goals) ||
-                    (k == 3 && base.scheduler.park_penalty == 8);
-  if (same) return std::nullopt;
+  switch (kind) {
+    case Attempt::kStaging:
+      if (!base.stage) return std::nullopt;
+      break;
+    case Attempt::kLookahead:
+      if (base.scheduler.lookahead == 4) return std::nullopt;
+      o.scheduler.lookahead = 4;
+      break;
+    case Attempt::kNoGoalAvoidance:
+      if (!base.avoid_goals) return std::nullopt;
+      o.avoid_goals = false;
+      break;
+    case Attempt::kParkPenalty:
+      if (base.scheduler.park_penalty == 8) return std::nullopt;
+      o.scheduler.park_penalty = 8;
+      break;
+    default:
+      break;
+  }
   return o;
 }
 
@@ -271,14 +292,17 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   lacam::Store store;  // every search of this solve() reuses its blocks
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) break;
-    const std::optional<PlanOptions> changed = attempt_options(options, k);
+    const Attempt kind = kAttemptOrder[static_cast<std::size_t>(k)];
+    const std::optional<PlanOptions> changed = attempt_options(options, kind);
     if (!changed) continue;
     const PlanOptions& a = *changed;
-    if (a.avoid_goals && stay && refined.empty() && k != kParkingAttempt) refine();
+    const bool scheduler_run = kind != Attempt::kParking && kind != Attempt::kStaging;
+    if (a.avoid_goals && stay && refined.empty() && scheduler_run) refine();
     FinishReport report;
     ScheduleResult sched =
-        k == kParkingAttempt
-            ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
+        kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
+        : kind == Attempt::kStaging
+            ? stage_and_plan(graph, inst, a, clock_start, stop, res.metrics.staging)
             : schedule_and_finish(store, graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
     report.attempt = k;
     ++res.metrics.attempts;

@@ -9,6 +9,7 @@
 #include "scheduler_test_util.hpp"
 #include "tracs/goal_distances.hpp"
 #include "tracs/lacam.hpp"
+#include "tracs/pibt.hpp"
 #include "tracs/planner.hpp"
 #include "tracs/validator.hpp"
 #include "trap_maps.hpp"
@@ -60,6 +61,63 @@ TEST(GoalDistances, PenaltyPrefersTheWayRoundAnotherGoal) {
   EXPECT_EQ(plain.get(0, moves.id(at(grid, 0, 1))), 2u);
   EXPECT_EQ(penal.get(0, moves.id(at(grid, 0, 1))), 4u);  // (0,0) (1,0) (2,0) (2,1)
   EXPECT_EQ(penal.get(0, moves.id(at(grid, 1, 1))), 1u);  // leaving a goal costs nothing extra
+}
+
+// PIBT alone, one step at a time with fixed priorities (robot 0 first), for at most `steps`
+// steps: the step at which every robot stands on its goal, or -1. The steps made go through
+// check_plan (conflicts, allowed moves).
+std::int64_t pibt_only(const RoutingGraph& g, const Instance& inst, bool swap, std::int64_t steps) {
+  const MoveTable moves(g);
+  std::vector<std::int32_t> goals, order;
+  Config now;
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    goals.push_back(moves.id(inst.goals[i]));
+    now.push_back(moves.id(inst.starts[i]));
+    order.push_back(static_cast<std::int32_t>(i));
+  }
+  GoalDistances dist(moves, goals);
+  Pibt pibt(moves, dist, goals, Variant::kStay, 1, swap);
+  Solution plan{Variant::kStay, std::vector<std::vector<Cell>>(inst.size())};
+  for (std::size_t i = 0; i < inst.size(); ++i) plan.paths[i].push_back(inst.starts[i]);
+  std::int64_t done = -1;
+  Config next;
+  for (std::int64_t t = 0; t < steps && done < 0; ++t) {
+    if (now == Config(goals.begin(), goals.end())) {
+      done = t;
+      break;
+    }
+    EXPECT_TRUE(pibt.step(now, {}, order, next));
+    now = next;
+    for (std::size_t i = 0; i < inst.size(); ++i) plan.paths[i].push_back(moves.cell(now[i]));
+  }
+  const auto errors = testutil::check_plan(g, inst, plan, done >= 0);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  return done;
+}
+
+TEST(Pibt, SwapLetsTwoRobotsPassInADeadEndCorridor) {
+  // A two-way dead-end corridor (x = 3..6 on the middle row) off a small open area. Robot 0,
+  // first in priority, stands at its mouth with its goal at the far end; robot 1 stands in
+  // front of it with its goal outside. Without the swap rule robot 0 pushes robot 1 to the end
+  // and both stay there for ever; with it robot 0 backs out, pulls robot 1 along and lets it
+  // pass in the open area.
+  const Grid grid = testutil::grid_from({"...@@@@", ".......", "...@@@@"});
+  std::vector<std::uint8_t> mv(grid.size(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (!grid.is_free(c)) continue;
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d != kNoCell && grid.is_free(d)) mv[c] |= m;
+    }
+  }
+  const RoutingGraph g = RoutingGraph::from_moves(grid, mv);
+  Instance inst;
+  inst.starts = {at(grid, 3, 1), at(grid, 4, 1)};
+  inst.goals = {at(grid, 6, 1), at(grid, 0, 1)};
+  EXPECT_EQ(pibt_only(g, inst, false, 200), -1);
+  const std::int64_t t = pibt_only(g, inst, true, 200);
+  EXPECT_GE(t, 5);  // robot 1 needs 4 moves, robot 0 three and the detour round robot 1
+  EXPECT_LE(t, 12);
 }
 
 TEST(Lacam, SingleRobotDrivesRoundTheRing) {

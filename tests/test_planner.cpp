@@ -97,6 +97,9 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   const BuiltGraph bg = build_routing_graph(grid);
   PlanOptions opt;
   opt.time_limit_s = 120;
+  // PIBT's swap rule lets the finishing search solve this seed (test below); without it only
+  // the last search does.
+  opt.lacam.swap = false;
   opt.last_search = false;
   const PlanResult without = solve(bg, inst, opt);
   EXPECT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
@@ -121,6 +124,24 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   const PlanResult capped = solve(bg, inst, opt);
   EXPECT_NE(capped.status, PlanStatus::kSolved);
   EXPECT_TRUE(capped.metrics.last_search.used);
+}
+
+TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {
+  // The same seed as above: with PIBT's swap rule the search that finishes the scheduler's run
+  // solves it, within its node bound and the automatic step limit; no last search is needed.
+  const std::string data = TRACS_TEST_DATA;
+  const Grid grid = read_map(data + "/stress-154.map");
+  const Instance inst = make_instance(grid, read_scen(data + "/stress-154.scen"), 14);
+  const BuiltGraph bg = build_routing_graph(grid);
+  PlanOptions opt;
+  opt.time_limit_s = 120;
+  opt.last_search = false;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid(bg, inst, res);
+  EXPECT_TRUE(res.metrics.finisher.used);
+  EXPECT_LE(res.metrics.finisher.stats.nodes, opt.lacam.max_nodes);
+  EXPECT_LE(res.metrics.makespan, 64 * (12 + 11) + 1000);
 }
 
 TEST(Planner, StatusNamesAreStable) {

@@ -31,6 +31,8 @@ struct LacamOptions {
   // Extra cost of entering another robot's goal in the distances PIBT ranks cells by (stay):
   // robots go round cells that will be parked on when the way round is short.
   int goal_penalty = 16;
+  // PIBT's swap emulation on two-way links (pibt.hpp); off only to measure what it buys.
+  bool swap = true;
   // A partial target: when `required` is not empty, the search ends at the first configuration
   // in which every robot with required[i] != 0 is at rest (on its goal, or gone under vanish)
   // and at least `extra` of the others are too.

@@ -40,6 +40,7 @@ struct ParkingOptions {
   std::size_t max_memory_mb = 1024;     // it does not start when its distance tables (one per
                                         // robot, 4 B per cell) would need more
   std::uint64_t seed = 0;               // PIBT's tie-breaks
+  bool swap = true;                     // PIBT's swap emulation (src/pibt_swap.hpp)
 };
 
 struct ParkingReport {

@@ -5,12 +5,15 @@
 // inherits the priority and must move on (or the requester tries its next choice).
 //
 // Used as LaCAM's configuration generator (lacam.hpp). The one-way aisles mean a pushed robot
-// usually has a single way out, forwards; swaps are refused on two-way links.
+// usually has a single way out, forwards; two robots never trade cells in one step.
 //
 // One addition for `stay`: a robot does not step onto its goal while that cell lies on another
 // robot's way to its own goal (it waits next to it instead, unless pushed). In one-way aisles a
 // robot parked too early must be pushed off and drive a whole loop back, and that loop pushes
 // off the next parked robot.
+//
+// With `swap` on, a robot may back away and pull along a robot that must pass it, as LaCAM3
+// does (src/pibt_swap.hpp); without it two robots cannot pass in a two-way corridor.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +34,7 @@ using Config = std::vector<std::int32_t>;
 class Pibt {
  public:
   Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t> goals, Variant variant,
-       std::uint64_t seed);
+       std::uint64_t seed, bool swap = true);
 
   // The next configuration after `from`. `fixed` pins robots to cells first (LaCAM's
   // constraints); the rest move by PIBT in `order` (highest priority first). Returns false when
@@ -50,6 +53,7 @@ class Pibt {
   GoalDistances* dist_;
   std::vector<std::int32_t> goals_;
   Variant variant_;
+  bool swap_;
   Rng rng_;
   std::vector<std::int32_t> occ_now_, occ_next_;  // per dense cell: robot or -1
   std::vector<std::int32_t> now_, next_;          // per robot: cell, -1 if none (yet)

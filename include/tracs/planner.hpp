@@ -19,6 +19,7 @@
 #include "tracs/parking_pibt.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/solution.hpp"
+#include "tracs/staging.hpp"
 
 namespace tracs {
 
@@ -54,9 +55,12 @@ struct PlanOptions {
   // random-1..25: 24 solved either way, median flowtime/LB 2.46 with 256 against 2.85).
   int handover_steps = 256;
   // stay: when scheduler + search end unsolved, up to this many attempts in all (planner.cpp,
-  // attempt_options): three more scheduler runs, each with one setting changed, then safe
-  // parking from the start (parking_pibt.hpp) with the search behind it. 1: no retry, at most 5.
-  int attempts = 5;
+  // kAttemptOrder): staging through holding cells (staging.hpp), three more scheduler runs,
+  // each with one setting changed, then safe parking from the start (parking_pibt.hpp) with the
+  // search behind it. 1: no retry, at most 6.
+  int attempts = 6;
+  bool stage = true;  // the staging attempt (off: skipped)
+  StagingOptions staging;
   ParkingOptions parking;  // the last attempt's settings ...
   int parking_tries = 6;   // ... and its runs, seeds parking.seed, +1, ... until one solves
   // When every attempt ends unsolved and time is left: the search on the whole problem from
@@ -89,6 +93,7 @@ struct PlanMetrics {
   ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
   FinishReport finisher;     // the configuration search after the scheduler, if it ran
+  StagingReport staging;     // staging through holding cells, when the attempts came to it
   ParkingReport parking;     // safe parking, when the attempts came to it
   FinishReport last_search;  // the search from the starts after every attempt (from_step 0)
   int attempts = 0;          // attempts made (stay retries with other settings)

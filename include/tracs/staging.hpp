@@ -1,0 +1,62 @@
+// Staging for `stay` (our addition; the TRACS paper has no such stage): plan through a holding
+// configuration instead of straight to the goals.
+//
+// Under `stay` on one-way aisles one cell wide, every parked robot walls its aisle; at high
+// density the last robots find their goals behind other parked robots (warehouse-10-20-10-2-1,
+// N = 1000: scheduler, safe parking and LaCAM all stall with 40-90 robots left). Leaving the
+// goals is the easy direction: run backwards in time, a plan that empties the goals is a plan
+// that fills them. So robot i gets a holding cell h_i in the open areas, in 2x2 blocks between
+// free streets that stay strongly connected, and two ordinary problems are solved:
+//   forward:  starts -> holding cells, on the routing graph;
+//   backward: goals  -> holding cells, on the routing graph with every move reversed.
+// The plan is the forward plan, then the backward plan played in reverse. Reversing time turns
+// moves of the reversed graph into allowed moves and keeps vertex and swap conflicts away, so
+// the joined plan is valid whenever both halves are. Its flowtime is high (every robot goes
+// through the holding area), which is why the planner tries it only after the direct attempts.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tracs/instance.hpp"
+#include "tracs/plan_status.hpp"
+#include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
+
+namespace tracs {
+
+struct StagingOptions {
+  int period = 3;  // street lattice: one free row and column in every `period`
+};
+
+struct StagingReport {
+  bool used = false;  // the planner came to it
+  PlanStatus status = PlanStatus::kSolved;
+  std::size_t holding_cells = 0;                       // cells the lattice offers
+  std::int64_t forward_steps = 0, backward_steps = 0;  // the halves' makespans
+  bool compressed = false;                             // plan_compression.hpp shortened the join
+  double ms = 0;
+};
+
+// Cells whose 3x3 neighbourhood is free, except one row and one column in every `period`: the
+// lattice offsets are the ones with the most such cells among those whose other free cells stay
+// strongly connected under the graph's moves. Empty when no offset does.
+std::vector<Cell> holding_cells(const RoutingGraph& graph, int period);
+
+// The same cells with every move turned round: c -> d here exactly when d -> c in `graph`.
+RoutingGraph reversed_graph(const RoutingGraph& graph);
+
+// One holding cell per robot, robots in index order, each taking the free one that minimises
+// moves(start -> h) + moves(h -> goal). Empty when there are fewer cells than robots, a robot
+// reaches none, or the deadline passed (polled per robot).
+std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
+                                 const Instance& inst, const Termination& stop);
+
+// forward[i] (start -> h_i) and backward[i] (goal -> h_i, on the reversed graph) joined into
+// one timed path start -> goal: forward padded to its makespan, then backward reversed in time
+// after padding it to its own; waits on the goal at the end are dropped.
+std::vector<std::vector<Cell>> join_halves(const std::vector<std::vector<Cell>>& forward,
+                                           const std::vector<std::vector<Cell>>& backward);
+
+}  // namespace tracs

@@ -1,0 +1,93 @@
+// The staging attempt (planner_staging.hpp, staging.hpp).
+#include "planner_staging.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "tracs/plan_compression.hpp"
+
+namespace tracs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// One half: the planner without staging (no recursion) and without the last search, whose
+// memory-bound run would spend the time the other half and the later attempts need.
+PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
+                     const std::vector<Cell>& holding, const PlanOptions& options,
+                     Clock::time_point clock_start) {
+  PlanOptions half = options;
+  half.stage = false;
+  half.last_search = false;
+  half.validate = false;  // the joined plan is validated as a whole
+  half.clock_start = clock_start;
+  return solve(graph, Instance{from, holding}, half);
+}
+
+}  // namespace
+
+ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                              Clock::time_point clock_start, const Termination& stop, StagingReport& report) {
+  const Clock::time_point t0 = Clock::now();
+  report.used = true;
+  ScheduleResult out;
+  out.solution.variant = Variant::kStay;
+  out.finish.assign(inst.size(), -1);
+  const auto fail = [&](PlanStatus status, std::string message) {
+    report.status = out.status = status;
+    out.message = std::move(message);
+    report.ms = ms_since(t0);
+    return out;
+  };
+  const std::vector<Cell> holding = holding_cells(graph, options.staging.period);
+  report.holding_cells = holding.size();
+  if (holding.size() < inst.size()) {
+    return fail(PlanStatus::kNoProgress,
+                fmt::format("no_progress: staging found {} holding cells for {} robots", holding.size(),
+                            inst.size()));
+  }
+  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, stop);
+  if (stop.time_up())
+    return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
+  if (assigned.empty())
+    return fail(PlanStatus::kNoProgress, "no_progress: staging reached no free holding cell");
+
+  const PlanResult forward = plan_half(graph, inst.starts, assigned, options, clock_start);
+  const auto half_failed = [&](const PlanResult& r, const char* which) {
+    const PlanStatus s =
+        r.status == PlanStatus::kTimeLimit ? PlanStatus::kTimeLimit : PlanStatus::kNoProgress;
+    return fail(s, fmt::format("{}: staging, {}: {}", to_string(s), which, r.message));
+  };
+  report.forward_steps = forward.metrics.makespan;
+  if (forward.status != PlanStatus::kSolved) return half_failed(forward, "starts to holding cells");
+  const PlanResult backward = plan_half(reversed_graph(graph), inst.goals, assigned, options, clock_start);
+  report.backward_steps = backward.metrics.makespan;
+  if (backward.status != PlanStatus::kSolved)
+    return half_failed(backward, "goals to holding cells, reversed");
+
+  out.solution.paths = join_halves(forward.solution.paths, backward.solution.paths);
+  // The join holds every robot until the whole forward half is done; most need not wait.
+  report.compressed = compress_plan(out.solution.paths);
+  std::int64_t makespan = 0;
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    out.finish[i] = static_cast<std::int64_t>(out.solution.paths[i].size()) - 1;
+    makespan = std::max(makespan, out.finish[i]);
+  }
+  if (stop.max_steps() > 0 && makespan > stop.max_steps()) {
+    out.finish.assign(inst.size(), -1);
+    out.solution.paths.clear();
+    return fail(PlanStatus::kStepLimit,
+                fmt::format("step_limit: the staged plan takes {} steps, over the limit of {}", makespan,
+                            stop.max_steps()));
+  }
+  report.status = out.status = PlanStatus::kSolved;
+  report.ms = ms_since(t0);
+  return out;
+}
+
+}  // namespace tracs

@@ -1,0 +1,19 @@
+// The staging attempt of solve() (planner.cpp): staging.hpp's pieces around two calls of
+// solve() itself, one per half.
+#pragma once
+
+#include <chrono>
+
+#include "tracs/edge_scheduler.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/staging.hpp"
+
+namespace tracs {
+
+// A stay plan by way of holding cells: kSolved with the joined plan, else the reason (and no
+// paths). `clock_start` and options.time_limit_s give the deadline both halves share.
+ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                              std::chrono::steady_clock::time_point clock_start, const Termination& stop,
+                              StagingReport& report);
+
+}  // namespace tracs

@@ -1,0 +1,155 @@
+// Staging through holding cells (staging.hpp) and plan compression (plan_compression.hpp).
+// Every plan goes through the validator and check_plan (conflicts, allowed moves).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scheduler_test_util.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/grid_connectivity.hpp"
+#include "tracs/map_io.hpp"
+#include "tracs/plan_compression.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/scen_io.hpp"
+#include "tracs/staging.hpp"
+#include "tracs/validator.hpp"
+#include "tracs/warehouse_generator.hpp"
+#include "trap_maps.hpp"
+
+namespace tracs {
+namespace {
+
+using testutil::at;
+
+Grid small_warehouse() {
+  WarehouseLayout l;
+  l.block_rows = 4;
+  l.block_cols = 3;
+  l.workstation_left = 6;
+  l.workstation_right = 6;
+  return generate_warehouse(l);
+}
+
+void expect_valid(const RoutingGraph& g, const Instance& inst, const Solution& plan) {
+  const ValidationReport report = validate_solution(g.grid(), inst, plan);
+  EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations[0].describe());
+  const auto errors = testutil::check_plan(g, inst, plan);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
+TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
+  ASSERT_GT(holding.size(), 20u);
+  std::vector<std::uint8_t> free(grid.size(), 0), moves = bg.graph.move_mask();
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free[c] = grid.is_free(c);
+  for (Cell h : holding) {
+    const Point p = grid.point(h);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx)
+        EXPECT_TRUE(grid.is_free(Point{p.x + dx, p.y + dy})) << p.x << "," << p.y;
+    }
+    free[h] = 0;
+    moves[h] = 0;
+  }
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d != kNoCell && !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
+    }
+  }
+  const Grid rest(grid.width(), grid.height(), free);
+  EXPECT_EQ(strong_components(rest, moves).count, 1);
+  // No 3x3 open block at all: no holding cells.
+  EXPECT_TRUE(holding_cells(testutil::Ring().graph, 3).empty());
+}
+
+TEST(Staging, ReversedGraphTurnsEveryMoveRound) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const RoutingGraph rev = reversed_graph(bg.graph);
+  std::size_t links = 0;
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d == kNoCell || !grid.is_free(c) || !grid.is_free(d)) continue;
+      EXPECT_EQ(rev.allows(c, d), bg.graph.allows(d, c));
+      links += bg.graph.allows(c, d);
+    }
+  }
+  EXPECT_GT(links, grid.free_count());
+}
+
+TEST(Staging, JoinHalvesPlaysTheBackwardHalfInReverse) {
+  // Robot 0: forward 1 -> 2 (2 steps of forward makespan 3), backward 9 -> 2 in 1 move.
+  // Robot 1: forward 5 -> 6 -> 7, backward 7 (already its goal) of backward makespan 2.
+  const std::vector<std::vector<Cell>> forward = {{1, 2}, {5, 6, 7}};
+  const std::vector<std::vector<Cell>> backward = {{9, 8, 2}, {7}};
+  const auto joined = join_halves(forward, backward);
+  EXPECT_EQ(joined[0], (std::vector<Cell>{1, 2, 2, 8, 9}));
+  EXPECT_EQ(joined[1], (std::vector<Cell>{5, 6, 7}));
+}
+
+TEST(PlanCompression, DropsWaitsButKeepsTheOrderOfVisits) {
+  // A one-way lane 0 -> 1 -> 2 -> 3. Robot 0 passes cell 2 at step 4; robot 1 waits at 1 and
+  // follows it to 2. Compressed, robot 0 goes at once, robot 1 follows one step behind and
+  // never enters 2 before robot 0 has left it.
+  const Grid grid = testutil::grid_from({"...."});
+  const Cell c0 = at(grid, 0, 0), c1 = at(grid, 1, 0), c2 = at(grid, 2, 0), c3 = at(grid, 3, 0);
+  std::vector<std::vector<Cell>> paths = {{c2, c2, c2, c2, c3}, {c1, c1, c1, c1, c1, c2}};
+  ASSERT_TRUE(compress_plan(paths));
+  EXPECT_EQ(paths[0], (std::vector<Cell>{c2, c3}));
+  EXPECT_EQ(paths[1], (std::vector<Cell>{c1, c2}));
+  // Robot 1 enters 1 and 2 after robot 0 in the original: compressed, it follows it.
+  paths = {{c1, c2, c3}, {c0, c0, c0, c1, c2}};
+  ASSERT_TRUE(compress_plan(paths));
+  EXPECT_EQ(paths[0], (std::vector<Cell>{c1, c2, c3}));
+  EXPECT_EQ(paths[1], (std::vector<Cell>{c0, c1, c2}));
+}
+
+TEST(PlanCompression, KeepsARotationTogether) {
+  // A full one-way ring rotates once after waiting two steps. Every robot needs the cell ahead,
+  // which its robot leaves in the same step: the rotation moves as one, at step 0.
+  testutil::Ring ring;
+  const std::vector<Cell>& r = ring.cells;
+  const std::size_t n = r.size();
+  std::vector<std::vector<Cell>> paths(n);
+  for (std::size_t i = 0; i < n; ++i) paths[i] = {r[i], r[i], r[i], r[(i + 1) % n]};
+  ASSERT_TRUE(compress_plan(paths));
+  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(paths[i], (std::vector<Cell>{r[i], r[(i + 1) % n]}));
+}
+
+TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
+  // warehouse-10-20-10-2-1 with 1000 robots (random-1): the scheduler and its finishing search
+  // leave robots short of their goals; staging plans through the open areas' holding cells.
+  const std::string data = TRACS_TEST_DATA;
+  const Grid grid = read_map(data + "/warehouse-10-20-10-2-1.map");
+  const Instance inst = make_instance(grid, read_scen(data + "/warehouse-10-20-10-2-1-random-1.scen"), 1000);
+  const BuiltGraph bg = build_routing_graph(grid);
+  PlanOptions opt;
+  opt.time_limit_s = 300;
+  opt.attempts = 2;           // the scheduler, then staging
+  opt.lacam.max_nodes = 500;  // keep the finishing search of the first attempt short
+  opt.last_search = false;
+  opt.stage = false;
+  const PlanResult without = solve(bg, inst, opt);
+  EXPECT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
+  EXPECT_FALSE(without.metrics.staging.used);
+
+  opt.stage = true;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid(bg.graph, inst, res.solution);
+  EXPECT_TRUE(res.metrics.validated);
+  EXPECT_TRUE(res.metrics.staging.used);
+  EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
+  EXPECT_GE(res.metrics.staging.holding_cells, inst.size());
+  EXPECT_TRUE(res.metrics.staging.compressed);
+  EXPECT_DOUBLE_EQ(res.metrics.success_rate, 1.0);
+  // Compression never lengthens: the plan is at most the two halves' makespans.
+  EXPECT_LE(res.metrics.makespan, res.metrics.staging.forward_steps + res.metrics.staging.backward_steps);
+}
+
+}  // namespace
+}  // namespace tracs
