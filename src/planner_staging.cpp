@@ -16,12 +16,13 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// One half: the planner without staging (no recursion) and without the last search, whose
-// memory-bound run would spend the time the other half and the later attempts need.
+// One half: the scheduler and its finishing search only. More attempts (and the memory-bound
+// last search) would spend the time that the run's later attempts need where staging fails.
 PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
                      const std::vector<Cell>& holding, const PlanOptions& options,
                      Clock::time_point clock_start) {
   PlanOptions half = options;
+  half.attempts = 1;
   half.stage = false;
   half.last_search = false;
   half.validate = false;  // the joined plan is validated as a whole
