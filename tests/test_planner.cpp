@@ -2,6 +2,7 @@
 // and along the graph's allowed moves; metrics against their definitions (SPEC §2).
 #include <gtest/gtest.h>
 
+#include "planner_test_util.hpp"
 #include "scheduler_test_util.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/map_io.hpp"
@@ -13,20 +14,10 @@
 namespace tracs {
 namespace {
 
-Grid small_warehouse() {
-  WarehouseLayout l;
-  l.block_rows = 4;
-  l.block_cols = 3;
-  l.workstation_left = 4;
-  l.workstation_right = 4;
-  return generate_warehouse(l);
-}
+using testutil::small_warehouse;
 
 void expect_valid(const BuiltGraph& bg, const Instance& inst, const PlanResult& res) {
-  const ValidationReport report = validate_solution(bg.graph.grid(), inst, res.solution);
-  EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations[0].describe());
-  const auto errors = testutil::check_plan(bg.graph, inst, res.solution);
-  EXPECT_TRUE(errors.empty()) << errors.front();
+  testutil::expect_valid_plan(bg.graph, inst, res.solution);
 }
 
 TEST(Planner, SolvesBothVariantsWithConsistentMetrics) {
@@ -91,10 +82,7 @@ TEST(Planner, DeterministicForAnyThreadCount) {
 // on the rings. Every attempt (scheduler runs, safe parking, their finishing searches) leaves
 // robots unfinished; the search from the starts, bounded by memory and not by nodes, solves it.
 TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
-  const std::string data = TRACS_TEST_DATA;
-  const Grid grid = read_map(data + "/stress-154.map");
-  const Instance inst = make_instance(grid, read_scen(data + "/stress-154.scen"), 14);
-  const BuiltGraph bg = build_routing_graph(grid);
+  const auto [inst, bg] = testutil::data_instance("stress-154.map", "stress-154.scen", 14);
   PlanOptions opt;
   opt.time_limit_s = 120;
   // PIBT's swap rule lets the finishing search solve this seed (test below); without it only
@@ -129,10 +117,7 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
 TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {
   // The same seed as above: with PIBT's swap rule the search that finishes the scheduler's run
   // solves it, within its node bound and the automatic step limit; no last search is needed.
-  const std::string data = TRACS_TEST_DATA;
-  const Grid grid = read_map(data + "/stress-154.map");
-  const Instance inst = make_instance(grid, read_scen(data + "/stress-154.scen"), 14);
-  const BuiltGraph bg = build_routing_graph(grid);
+  const auto [inst, bg] = testutil::data_instance("stress-154.map", "stress-154.scen", 14);
   PlanOptions opt;
   opt.time_limit_s = 120;
   opt.last_search = false;

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "planner_test_util.hpp"
 #include "scheduler_test_util.hpp"
 #include "tracs/graph_builder.hpp"
 #include "tracs/grid_connectivity.hpp"
@@ -21,21 +22,9 @@ namespace {
 
 using testutil::at;
 
-Grid small_warehouse() {
-  WarehouseLayout l;
-  l.block_rows = 4;
-  l.block_cols = 3;
-  l.workstation_left = 6;
-  l.workstation_right = 6;
-  return generate_warehouse(l);
-}
+using testutil::expect_valid_plan;
 
-void expect_valid(const RoutingGraph& g, const Instance& inst, const Solution& plan) {
-  const ValidationReport report = validate_solution(g.grid(), inst, plan);
-  EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations[0].describe());
-  const auto errors = testutil::check_plan(g, inst, plan);
-  EXPECT_TRUE(errors.empty()) << errors.front();
-}
+Grid small_warehouse() { return testutil::small_warehouse(6); }
 
 TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
   const Grid grid = small_warehouse();
@@ -123,10 +112,8 @@ TEST(PlanCompression, KeepsARotationTogether) {
 TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   // warehouse-10-20-10-2-1 with 1000 robots (random-1): the scheduler and its finishing search
   // leave robots short of their goals; staging plans through the open areas' holding cells.
-  const std::string data = TRACS_TEST_DATA;
-  const Grid grid = read_map(data + "/warehouse-10-20-10-2-1.map");
-  const Instance inst = make_instance(grid, read_scen(data + "/warehouse-10-20-10-2-1-random-1.scen"), 1000);
-  const BuiltGraph bg = build_routing_graph(grid);
+  const auto [inst, bg] =
+      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 1000);
   PlanOptions opt;
   opt.time_limit_s = 300;
   opt.attempts = 2;           // the scheduler, then staging
@@ -140,7 +127,7 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   opt.stage = true;
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
-  expect_valid(bg.graph, inst, res.solution);
+  expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_TRUE(res.metrics.validated);
   EXPECT_TRUE(res.metrics.staging.used);
   EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);

@@ -1,0 +1,49 @@
+// Shared by the planner tests (test_planner.cpp, test_staging.cpp): a small generated
+// warehouse, instances from tests/data, and the two checks every plan goes through.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scheduler_test_util.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/instance.hpp"
+#include "tracs/map_io.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/scen_io.hpp"
+#include "tracs/validator.hpp"
+#include "tracs/warehouse_generator.hpp"
+
+namespace tracs::testutil {
+
+// 4 x 3 shelf blocks with open workstation areas of the given width on both sides.
+inline Grid small_warehouse(int workstation = 4) {
+  WarehouseLayout l;
+  l.block_rows = 4;
+  l.block_cols = 3;
+  l.workstation_left = workstation;
+  l.workstation_right = workstation;
+  return generate_warehouse(l);
+}
+
+// A map of tests/data with the first n robots of one of its scens, and its routing graph.
+struct DataInstance {
+  Instance inst;
+  BuiltGraph bg;
+};
+inline DataInstance data_instance(const std::string& map, const std::string& scen, std::size_t n) {
+  const std::string data = TRACS_TEST_DATA;
+  const Grid grid = read_map(data + "/" + map);
+  return {make_instance(grid, read_scen(data + "/" + scen), n), build_routing_graph(grid)};
+}
+
+// The independent validator and the allowed moves of the graph.
+inline void expect_valid_plan(const RoutingGraph& g, const Instance& inst, const Solution& plan) {
+  const ValidationReport report = validate_solution(g.grid(), inst, plan);
+  EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations[0].describe());
+  const auto errors = check_plan(g, inst, plan);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
+}  // namespace tracs::testutil
