@@ -45,7 +45,7 @@ class Search {
   void branch(Node& h, std::int32_t c);
   void pins_of(std::int32_t c, Pins& out) const;
   LacamResult extract(const Node* goal) const;
-  LacamResult out_of_room(LacamResult& res) const;  // the node or memory bound was reached
+  LacamResult out_of_room() const;  // the node or memory bound was reached
   // Memory held: the store's blocks in use and the distance tables.
   std::size_t bytes_used() const { return store_.bytes() + dist_.bytes(); }
 
@@ -209,7 +209,7 @@ LacamResult Search::run() {
     }
     // Memory at every expansion (revisits and failed steps add constraints but no node), the
     // node bound where a node is made.
-    if (bytes_used() >= max_bytes) return out_of_room(res);
+    if (bytes_used() >= max_bytes) return out_of_room();
     const std::int32_t c = h.next;
     h.next = store_.pool[static_cast<std::size_t>(c)].next;
     if (h.next < 0) h.last = -1;
@@ -231,7 +231,7 @@ LacamResult Search::run() {
       open.push_back(known);
       continue;
     }
-    if (stats_.nodes >= opt_.max_nodes) return out_of_room(res);
+    if (stats_.nodes >= opt_.max_nodes) return out_of_room();
     open.push_back(make_node(next, key, &h));
   }
   res.status = cut_by_steps ? PlanStatus::kStepLimit : PlanStatus::kNoRoute;
@@ -242,12 +242,13 @@ LacamResult Search::run() {
   return res;
 }
 
-LacamResult Search::out_of_room(LacamResult& res) const {
+LacamResult Search::out_of_room() const {
+  LacamResult res;
   res.status = PlanStatus::kNoProgress;
   res.message = fmt::format("no_progress: the configuration search kept {} nodes ({} MB) without a plan",
                             stats_.nodes, bytes_used() >> 20);
   res.stats = stats_;
-  return std::move(res);
+  return res;
 }
 
 LacamResult Search::extract(const Node* goal) const {

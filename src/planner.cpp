@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "lacam_store.hpp"
+#include "planner_parts.hpp"
 #include "planner_staging.hpp"
 #include "tracs/peak_memory.hpp"
 #include "tracs/validator.hpp"
@@ -20,36 +21,13 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using plan_detail::ms_since;
+using plan_detail::read_finish;
 
 LacamOptions search_options(const PlanOptions& options) {
   LacamOptions lo = options.lacam;
   lo.variant = options.variant;
   return lo;
-}
-
-// Finish steps read off paths: stay, the last arrival on the goal; vanish, the step on it; -1
-// for a robot whose path ends elsewhere. Returns how many those are.
-std::size_t read_finish(const Instance& inst, Variant variant, const std::vector<std::vector<Cell>>& paths,
-                        std::vector<std::int64_t>& finish) {
-  finish.assign(inst.size(), -1);
-  std::size_t left = 0;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    const auto& p = paths[i];
-    if (p.empty() || p.back() != inst.goals[i]) {
-      ++left;
-      continue;
-    }
-    auto t = static_cast<std::int64_t>(p.size()) - 1;
-    if (variant == Variant::kStay) {
-      while (t > 0 && p[static_cast<std::size_t>(t) - 1] == inst.goals[i]) --t;
-    }
-    finish[i] = t;
-  }
-  return left;
 }
 
 // The search on the whole problem, from the starts: when it has seen every configuration

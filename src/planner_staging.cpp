@@ -5,16 +5,14 @@
 
 #include <algorithm>
 
+#include "planner_parts.hpp"
 #include "tracs/plan_compression.hpp"
 
 namespace tracs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+using plan_detail::ms_since;
 
 // One half: the scheduler and its finishing search only. More attempts (and the memory-bound
 // last search) would spend the time that the run's later attempts need where staging fails.
@@ -74,11 +72,9 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst, c
   out.solution.paths = join_halves(forward.solution.paths, backward.solution.paths);
   // The join holds every robot until the whole forward half is done; most need not wait.
   report.compressed = compress_plan(out.solution.paths);
+  plan_detail::read_finish(inst, Variant::kStay, out.solution.paths, out.finish);
   std::int64_t makespan = 0;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    out.finish[i] = static_cast<std::int64_t>(out.solution.paths[i].size()) - 1;
-    makespan = std::max(makespan, out.finish[i]);
-  }
+  for (const std::int64_t f : out.finish) makespan = std::max(makespan, f);
   if (stop.max_steps() > 0 && makespan > stop.max_steps()) {
     out.finish.assign(inst.size(), -1);
     out.solution.paths.clear();
