@@ -191,6 +191,12 @@ void add_plan_command(CLI::App& app, Runner& run) {
          "cells on the reversed graph, then joins the two")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  cmd->add_option("--staging-takeover", args->options.staging.search_unfinished,
+                  "stay: robots the first scheduler run may leave for its finishing search; with more, "
+                  "staging takes over at once when the holding cells fit every robot (0: the search "
+                  "always runs)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
   cmd->callback([args, &run] { run = [args] { return run_plan(*args); }; });

@@ -101,6 +101,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"forward_steps", st.forward_steps},
                   {"backward_steps", st.backward_steps},
                   {"compressed", st.compressed},
+                  {"took_over_from", st.took_over_from},
                   {"ms", st.ms}};
   const ParkingReport& p = m.parking;
   j["parking"] = {{"used", p.used},
@@ -143,6 +144,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"last_search", o.last_search},
           {"staging", o.stage},
           {"staging_period", o.staging.period},
+          {"staging_search_unfinished", o.staging.search_unfinished},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -197,9 +198,11 @@ ScheduleResult park_and_finish(lacam::Store& store, const RoutingGraph& graph, c
   return best;
 }
 
+// `skip_search(unfinished)` true: the run is left unfinished for a later attempt to take over.
 ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
-                                   std::vector<std::vector<Cell>> routes, FinishReport& report) {
+                                   std::vector<std::vector<Cell>> routes, FinishReport& report,
+                                   const std::function<bool(std::size_t)>& skip_search) {
   SchedulerOptions so = options.scheduler;
   so.variant = options.variant;
   so.rho = options.rho;
@@ -208,7 +211,8 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
     so.livelock_steps = options.handover_steps;
   }
   ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
-  if (sched.status == PlanStatus::kNoProgress && options.finish_with_search) {
+  if (sched.status == PlanStatus::kNoProgress && options.finish_with_search &&
+      !(skip_search && skip_search(static_cast<std::size_t>(count_unfinished(sched))))) {
     finish_by_search(store, graph, inst, options, stop, sched, report);
   }
   return sched;
@@ -267,7 +271,19 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
   ScheduleResult best;
-  lacam::Store store;  // every search of this solve() reuses its blocks
+  lacam::Store store;                        // every search of this solve() reuses its blocks
+  std::optional<std::vector<Cell>> holding;  // staging's holding cells, made when first needed
+  auto holding_once = [&]() -> const std::vector<Cell>& {
+    if (!holding) holding = holding_cells(graph, options.staging.period);
+    return *holding;
+  };
+  // The first run hands a heavily unfinished end to staging, the next attempt, instead of a
+  // finishing search that would fail (StagingOptions::search_unfinished).
+  const std::size_t hand_over_above = options.staging.search_unfinished;
+  const auto staging_takes_over = [&](std::size_t unfinished) {
+    return options.stage && attempts > 1 && hand_over_above > 0 && unfinished > hand_over_above &&
+           holding_once().size() >= inst.size();
+  };
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) break;
     const Attempt kind = kAttemptOrder[static_cast<std::size_t>(k)];
@@ -280,8 +296,12 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     ScheduleResult sched =
         kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
         : kind == Attempt::kStaging
-            ? stage_and_plan(graph, inst, a, clock_start, stop, res.metrics.staging)
-            : schedule_and_finish(store, graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report);
+            ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
+            : schedule_and_finish(store, graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report,
+                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{});
+    if (k == 0 && sched.status == PlanStatus::kNoProgress && a.finish_with_search && !report.used) {
+      res.metrics.staging.took_over_from = static_cast<std::size_t>(count_unfinished(sched));
+    }
     report.attempt = k;
     ++res.metrics.attempts;
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {

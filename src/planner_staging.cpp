@@ -30,7 +30,8 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
 
 }  // namespace
 
-ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
+                              const std::vector<Cell>& holding, const PlanOptions& options,
                               Clock::time_point clock_start, const Termination& stop, StagingReport& report) {
   const Clock::time_point t0 = Clock::now();
   report.used = true;
@@ -43,7 +44,6 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst, c
     report.ms = ms_since(t0);
     return out;
   };
-  const std::vector<Cell> holding = holding_cells(graph, options.staging.period);
   report.holding_cells = holding.size();
   if (holding.size() < inst.size()) {
     return fail(PlanStatus::kNoProgress,

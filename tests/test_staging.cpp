@@ -123,6 +123,8 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   const PlanResult without = solve(bg, inst, opt);
   EXPECT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
   EXPECT_FALSE(without.metrics.staging.used);
+  EXPECT_TRUE(without.metrics.finisher.used);  // no staging to take over: the search ran
+  EXPECT_EQ(without.metrics.staging.took_over_from, 0U);
 
   opt.stage = true;
   const PlanResult res = solve(bg, inst, opt);
@@ -136,6 +138,15 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   EXPECT_DOUBLE_EQ(res.metrics.success_rate, 1.0);
   // Compression never lengthens: the plan is at most the two halves' makespans.
   EXPECT_LE(res.metrics.makespan, res.metrics.staging.forward_steps + res.metrics.staging.backward_steps);
+  // The first run left more robots than its search takes on, so staging took over at once.
+  EXPECT_GT(res.metrics.staging.took_over_from, opt.staging.search_unfinished);
+
+  // With the rule off the search runs first; staging still makes the same plan after it.
+  opt.staging.search_unfinished = 0;
+  const PlanResult searched = solve(bg, inst, opt);
+  ASSERT_EQ(searched.status, PlanStatus::kSolved) << searched.message;
+  EXPECT_EQ(searched.metrics.staging.took_over_from, 0U);
+  EXPECT_EQ(searched.solution.paths, res.solution.paths);
 }
 
 }  // namespace

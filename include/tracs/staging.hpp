@@ -28,6 +28,12 @@ namespace tracs {
 
 struct StagingOptions {
   int period = 3;  // street lattice: one free row and column in every `period`
+  // When the first scheduler run ends with more robots unfinished than this and the holding
+  // cells can take every robot, staging follows at once, without that run's finishing search
+  // (0: the search always runs). On warehouse-10-20-10-2-1, random-1..25 at N = 500 and 750,
+  // the search finished no run it took over with more than 11 robots left (0 of 32), and it
+  // spends about 1.3 s failing at N = 1000.
+  std::size_t search_unfinished = 16;
 };
 
 struct StagingReport {
@@ -36,6 +42,9 @@ struct StagingReport {
   std::size_t holding_cells = 0;                       // cells the lattice offers
   std::int64_t forward_steps = 0, backward_steps = 0;  // the halves' makespans
   bool compressed = false;                             // plan_compression.hpp shortened the join
+  // Robots the first scheduler run left when staging took over without its finishing search
+  // (StagingOptions::search_unfinished); 0 when that search ran or the run finished.
+  std::size_t took_over_from = 0;
   double ms = 0;
 };
 
