@@ -50,7 +50,7 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
                 fmt::format("no_progress: staging found {} holding cells for {} robots", holding.size(),
                             inst.size()));
   }
-  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, stop);
+  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, options.staging, stop);
   if (stop.time_up())
     return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
   if (assigned.empty())

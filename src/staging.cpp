@@ -90,15 +90,35 @@ RoutingGraph reversed_graph(const RoutingGraph& graph) {
   return RoutingGraph::from_moves(grid, std::move(moves));
 }
 
+namespace {
+
+// A robot whose goal is a holding cell keeps it: its backward half is empty.
+void keep_goal_cells(const Grid& grid, const std::vector<Cell>& holding, const Instance& inst,
+                     std::vector<std::uint8_t>& taken, std::vector<Cell>& out) {
+  std::vector<std::int32_t> slot(grid.size(), -1);
+  for (std::size_t k = 0; k < holding.size(); ++k) slot[holding[k]] = static_cast<std::int32_t>(k);
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    const std::int32_t k = slot[inst.goals[i]];
+    if (k < 0) continue;
+    taken[static_cast<std::size_t>(k)] = 1;
+    out[i] = inst.goals[i];
+  }
+}
+
+}  // namespace
+
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const Termination& stop) {
+                                 const Instance& inst, const StagingOptions& options,
+                                 const Termination& stop) {
   const Grid& grid = graph.grid();
   if (holding.size() < inst.size()) return {};
-  std::vector<std::int32_t> from_start(grid.size()), to_goal(grid.size());
-  std::vector<Cell> queue;
   std::vector<std::uint8_t> taken(holding.size(), 0);
   std::vector<Cell> out(inst.size(), kNoCell);
+  keep_goal_cells(grid, holding, inst, taken, out);
+  std::vector<std::int32_t> from_start(grid.size()), to_goal(grid.size());
+  std::vector<Cell> queue;
   for (std::size_t i = 0; i < inst.size(); ++i) {
+    if (out[i] != kNoCell) continue;
     if (stop.time_up()) return {};
     bfs(grid, graph.move_mask(), inst.starts[i], false, from_start, queue);
     bfs(grid, graph.move_mask(), inst.goals[i], true, to_goal, queue);
@@ -107,7 +127,7 @@ std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Ce
     for (std::size_t k = 0; k < holding.size(); ++k) {
       const Cell h = holding[k];
       if (taken[k] || from_start[h] == kFar || to_goal[h] == kFar) continue;
-      const std::int64_t cost = std::int64_t{from_start[h]} + to_goal[h];
+      const std::int64_t cost = std::int64_t{from_start[h]} + std::int64_t{options.goal_weight} * to_goal[h];
       if (cost < best_cost) {
         best_cost = cost;
         best = k;

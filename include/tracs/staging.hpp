@@ -34,6 +34,10 @@ struct StagingOptions {
   // the search finished no run it took over with more than 11 robots left (0 of 32), and it
   // spends about 1.3 s failing at N = 1000.
   std::size_t search_unfinished = 16;
+  // Assignment cost moves(start -> h) + goal_weight x moves(h -> goal). A cell near the goal
+  // keeps the second half short, and the joined plan's arrivals early: 10-20 random-1..4 at
+  // N = 1000, flowtime 290,567-296,190 with weight 1 and 203,300-212,669 with 4.
+  int goal_weight = 4;
 };
 
 struct StagingReport {
@@ -56,11 +60,13 @@ std::vector<Cell> holding_cells(const RoutingGraph& graph, int period);
 // The same cells with every move turned round: c -> d here exactly when d -> c in `graph`.
 RoutingGraph reversed_graph(const RoutingGraph& graph);
 
-// One holding cell per robot, robots in index order, each taking the free one that minimises
-// moves(start -> h) + moves(h -> goal). Empty when there are fewer cells than robots, a robot
-// reaches none, or the deadline passed (polled per robot).
+// One holding cell per robot. A robot whose goal is a holding cell keeps it; the others, in
+// index order, take the free one that minimises moves(start -> h) + options.goal_weight x
+// moves(h -> goal). Empty when there are fewer cells than robots, a robot reaches none, or the
+// deadline passed (polled per robot).
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const Termination& stop);
+                                 const Instance& inst, const StagingOptions& options,
+                                 const Termination& stop);
 
 // forward[i] (start -> h_i) and backward[i] (goal -> h_i, on the reversed graph) joined into
 // one timed path start -> goal: forward padded to its makespan, then backward reversed in time
