@@ -197,6 +197,12 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "always runs)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
       ->capture_default_str();
+  cmd->add_option("--staging-first", args->options.staging.first_density,
+                  "stay: robots per free cell from which staging runs before the scheduler, when the "
+                  "holding cells fit every robot (0: never first)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
   cmd->callback([args, &run] { run = [args] { return run_plan(*args); }; });

@@ -100,6 +100,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"holding_cells", st.holding_cells},
                   {"forward_steps", st.forward_steps},
                   {"backward_steps", st.backward_steps},
+                  {"route_length", st.route_length},
                   {"compressed", st.compressed},
                   {"took_over_from", st.took_over_from},
                   {"ms", st.ms}};
@@ -145,6 +146,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging", o.stage},
           {"staging_period", o.staging.period},
           {"staging_search_unfinished", o.staging.search_unfinished},
+          {"staging_first_density", o.staging.first_density},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

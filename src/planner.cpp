@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -109,8 +110,8 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
 // Staging through holding cells comes second: where the map has open areas it solves what the
 // others do not (N=1000 there: 25 of 25, the others none), in well under a second, while a
 // scheduler re-run at that density can take most of a minute (81x125 preset, N=1111, seed 2:
-// 50 s with lookahead 4). Safe parking from the start, then the search, is the last (18 of the
-// 25 at N=500 alone).
+// 50 s with lookahead 4). In a dense fleet it comes first (StagingOptions::first_density). Safe parking from
+// the start, then the search, is the last (18 of the 25 at N=500 alone).
 enum class Attempt { kScheduler, kStaging, kLookahead, kNoGoalAvoidance, kParkPenalty, kParking };
 constexpr std::array<Attempt, 6> kAttemptOrder = {Attempt::kScheduler,   Attempt::kStaging,
                                                   Attempt::kLookahead,   Attempt::kNoGoalAvoidance,
@@ -218,6 +219,85 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
   return sched;
 }
 
+// The direct routes of a solve(), made when a scheduler run first needs them: the hybrid
+// router's, and for stay the same moved off goals parked before they pass.
+struct DirectRoutes {
+  bool made = false;
+  std::vector<std::vector<Cell>> raw, refined;
+};
+
+// Everything solve() does between the routes and the metrics: the attempts in order, then
+// the last search. `res` gets the reports; the best result comes back.
+ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                            const Termination& stop, Clock::time_point clock_start,
+                            const std::function<bool()>& route, DirectRoutes& routes, PlanResult& res) {
+  const bool stay = options.variant == Variant::kStay;
+  const int attempts =
+      stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
+  std::optional<std::vector<Cell>> holding;  // staging's holding cells, made when first needed
+  auto holding_once = [&]() -> const std::vector<Cell>& {
+    if (!holding) holding = holding_cells(graph, options.staging.period);
+    return *holding;
+  };
+  const bool staging_on = stay && attempts > 1 && options.stage;
+  const double density = static_cast<double>(inst.size()) /
+                         static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
+  const bool stage_first = staging_on && options.staging.first_density > 0 &&
+                           density >= options.staging.first_density && holding_once().size() >= inst.size();
+  std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
+  if (stage_first) std::swap(order[0], order[1]);
+  // The first run hands a heavily unfinished end to staging, the next attempt, instead of a
+  // finishing search that would fail (StagingOptions::search_unfinished).
+  const std::size_t hand_over_above = options.staging.search_unfinished;
+  const std::function<bool(std::size_t)> staging_takes_over = [&](std::size_t unfinished) {
+    return staging_on && !stage_first && hand_over_above > 0 && unfinished > hand_over_above &&
+           holding_once().size() >= inst.size();
+  };
+  ScheduleResult best;
+  lacam::Store store;  // every search of this solve() reuses its blocks
+  for (int k = 0; k < attempts; ++k) {
+    if (k > 0 && stop.time_up()) break;
+    const Attempt kind = order[static_cast<std::size_t>(k)];
+    const std::optional<PlanOptions> changed = attempt_options(options, kind);
+    if (!changed) continue;
+    const PlanOptions& a = *changed;
+    if (kind != Attempt::kParking && kind != Attempt::kStaging && !route()) {
+      best.status = PlanStatus::kTimeLimit;
+      best.message = res.message;
+      break;
+    }
+    FinishReport report;
+    ScheduleResult sched =
+        kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
+        : kind == Attempt::kStaging
+            ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
+            : schedule_and_finish(store, graph, inst, a, stop,
+                                  a.avoid_goals && stay ? routes.refined : routes.raw, report,
+                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{});
+    if (k == 0 && kind == Attempt::kScheduler && sched.status == PlanStatus::kNoProgress &&
+        a.finish_with_search && !report.used) {
+      res.metrics.staging.took_over_from = static_cast<std::size_t>(count_unfinished(sched));
+    }
+    report.attempt = k;
+    ++res.metrics.attempts;
+    if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
+      best = std::move(sched);
+      res.metrics.finisher = report;
+    }
+    if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
+    if (report.used && report.status == PlanStatus::kNoRoute) {
+      search_from_start(store, graph, inst, search_options(options), stop, best, res.metrics.last_search);
+      break;
+    }
+  }
+  // (After a search from the starts that ended on its node bound, too.)
+  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search &&
+      !stop.time_up()) {
+    search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
+  }
+  return best;
+}
+
 }  // namespace
 
 PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options) {
@@ -242,92 +322,46 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     return res;
   };
 
-  std::vector<std::vector<Cell>> raw;
-  if (!time_up_in("routing")) {
-    HybridRouter router(graph, options.router);
-    raw = router.route_all(inst.starts, inst.goals, &stop);
-  }
-  if (time_up_in("routing")) {
-    std::size_t routed = 0;
-    for (const auto& r : raw) routed += !r.empty();
-    res.message += fmt::format(", {} of {} robots routed", routed, inst.size());
-    res.metrics.routing_ms = ms_since(t0);
-    return finish();
-  }
-  const bool stay = options.variant == Variant::kStay;
-  std::vector<std::vector<Cell>> refined;  // raw routes moved off goals parked before they pass
-  auto refine = [&] {
-    refined = raw;
-    res.metrics.goal_avoid = avoid_parked_goals(graph, inst, refined, options.goal_avoid, &stop);
+  DirectRoutes routes;
+  const auto route = [&]() -> bool {  // false: the deadline passed (res.message says where)
+    if (routes.made) return true;
+    routes.made = true;
+    const Clock::time_point r0 = Clock::now();
+    if (!time_up_in("routing")) {
+      HybridRouter router(graph, options.router);
+      routes.raw = router.route_all(inst.starts, inst.goals, &stop);
+    }
+    if (time_up_in("routing")) {
+      std::size_t routed = 0;
+      for (const auto& r : routes.raw) routed += !r.empty();
+      res.message += fmt::format(", {} of {} robots routed", routed, inst.size());
+      res.metrics.routing_ms = ms_since(r0);
+      return false;
+    }
+    if (options.variant == Variant::kStay && options.avoid_goals) {
+      routes.refined = routes.raw;
+      res.metrics.goal_avoid = avoid_parked_goals(graph, inst, routes.refined, options.goal_avoid, &stop);
+    }
+    res.metrics.routing_ms = ms_since(r0);
+    return !time_up_in("goal-aware route refinement");
   };
-  if (stay && options.avoid_goals) refine();
-  for (const auto& r : (stay && options.avoid_goals) ? refined : raw) {
-    if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
-  }
-  res.metrics.routing_ms = ms_since(t0);
-  if (time_up_in("goal-aware route refinement")) return finish();
 
   const Clock::time_point t1 = Clock::now();
-  const int attempts =
-      stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
-  ScheduleResult best;
-  lacam::Store store;                        // every search of this solve() reuses its blocks
-  std::optional<std::vector<Cell>> holding;  // staging's holding cells, made when first needed
-  auto holding_once = [&]() -> const std::vector<Cell>& {
-    if (!holding) holding = holding_cells(graph, options.staging.period);
-    return *holding;
-  };
-  // The first run hands a heavily unfinished end to staging, the next attempt, instead of a
-  // finishing search that would fail (StagingOptions::search_unfinished).
-  const std::size_t hand_over_above = options.staging.search_unfinished;
-  const auto staging_takes_over = [&](std::size_t unfinished) {
-    return options.stage && attempts > 1 && hand_over_above > 0 && unfinished > hand_over_above &&
-           holding_once().size() >= inst.size();
-  };
-  for (int k = 0; k < attempts; ++k) {
-    if (k > 0 && stop.time_up()) break;
-    const Attempt kind = kAttemptOrder[static_cast<std::size_t>(k)];
-    const std::optional<PlanOptions> changed = attempt_options(options, kind);
-    if (!changed) continue;
-    const PlanOptions& a = *changed;
-    const bool scheduler_run = kind != Attempt::kParking && kind != Attempt::kStaging;
-    if (a.avoid_goals && stay && refined.empty() && scheduler_run) refine();
-    FinishReport report;
-    ScheduleResult sched =
-        kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
-        : kind == Attempt::kStaging
-            ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
-            : schedule_and_finish(store, graph, inst, a, stop, a.avoid_goals && stay ? refined : raw, report,
-                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{});
-    if (k == 0 && sched.status == PlanStatus::kNoProgress && a.finish_with_search && !report.used) {
-      res.metrics.staging.took_over_from = static_cast<std::size_t>(count_unfinished(sched));
-    }
-    report.attempt = k;
-    ++res.metrics.attempts;
-    if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
-      best = std::move(sched);
-      res.metrics.finisher = report;
-    }
-    if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
-    if (report.used && report.status == PlanStatus::kNoRoute) {
-      search_from_start(store, graph, inst, search_options(options), stop, best, res.metrics.last_search);
-      break;
-    }
-  }
-  // (After a search from the starts that ended on its node bound, too.)
-  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search &&
-      !stop.time_up()) {
-    search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
-  }
+  ScheduleResult best = run_attempts(graph, inst, options, stop, clock_start, route, routes, res);
   res.status = best.status;
   res.message = std::move(best.message);
   if (res.metrics.attempts > 1 && res.status != PlanStatus::kSolved) {
     res.message += fmt::format(" (best of {} attempts)", res.metrics.attempts);
   }
+  if (res.metrics.attempts == 0) return finish();  // the deadline passed while routing
   res.solution = std::move(best.solution);
   res.finish = std::move(best.finish);
   res.metrics.scheduler = best.stats;
-  res.metrics.scheduling_ms = ms_since(t1);
+  res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
+  for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
+    if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
+  }
+  if (!routes.made) res.metrics.route_length = res.metrics.staging.route_length;  // staged first
 
   fill_metrics(grid, inst, res, stop);
   if (res.status == PlanStatus::kSolved && options.validate) {

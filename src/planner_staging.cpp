@@ -50,7 +50,7 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
                 fmt::format("no_progress: staging found {} holding cells for {} robots", holding.size(),
                             inst.size()));
   }
-  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, options.staging, stop);
+  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, stop);
   if (stop.time_up())
     return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
   if (assigned.empty())
@@ -63,9 +63,11 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
     return fail(s, fmt::format("{}: staging, {}: {}", to_string(s), which, r.message));
   };
   report.forward_steps = forward.metrics.makespan;
+  report.route_length = forward.metrics.route_length;
   if (forward.status != PlanStatus::kSolved) return half_failed(forward, "starts to holding cells");
   const PlanResult backward = plan_half(reversed_graph(graph), inst.goals, assigned, options, clock_start);
   report.backward_steps = backward.metrics.makespan;
+  report.route_length += backward.metrics.route_length;
   if (backward.status != PlanStatus::kSolved)
     return half_failed(backward, "goals to holding cells, reversed");
 

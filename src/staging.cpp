@@ -2,32 +2,11 @@
 #include "tracs/staging.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "tracs/grid_connectivity.hpp"
 
 namespace tracs {
 namespace {
-
-constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max();
-
-// Moves along the mask from `source` (forward) or to it (backward), kFar where none.
-void bfs(const Grid& grid, const std::vector<std::uint8_t>& moves, Cell source, bool backward,
-         std::vector<std::int32_t>& dist, std::vector<Cell>& queue) {
-  std::fill(dist.begin(), dist.end(), kFar);
-  queue.assign(1, source);
-  dist[source] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Cell c = queue[head];
-    for (Move m : kMoves) {
-      const Cell d = grid.step(c, m);
-      if (d == kNoCell || !grid.is_free(d) || dist[d] != kFar) continue;
-      if (!(backward ? (moves[d] & opposite(m)) : (moves[c] & m))) continue;
-      dist[d] = dist[c] + 1;
-      queue.push_back(d);
-    }
-  }
-}
 
 bool open_3x3(const Grid& grid, Point p) {
   for (int dy = -1; dy <= 1; ++dy) {
@@ -93,10 +72,8 @@ RoutingGraph reversed_graph(const RoutingGraph& graph) {
 namespace {
 
 // A robot whose goal is a holding cell keeps it: its backward half is empty.
-void keep_goal_cells(const Grid& grid, const std::vector<Cell>& holding, const Instance& inst,
+void keep_goal_cells(const std::vector<std::int32_t>& slot, const Instance& inst,
                      std::vector<std::uint8_t>& taken, std::vector<Cell>& out) {
-  std::vector<std::int32_t> slot(grid.size(), -1);
-  for (std::size_t k = 0; k < holding.size(); ++k) slot[holding[k]] = static_cast<std::int32_t>(k);
   for (std::size_t i = 0; i < inst.size(); ++i) {
     const std::int32_t k = slot[inst.goals[i]];
     if (k < 0) continue;
@@ -108,34 +85,44 @@ void keep_goal_cells(const Grid& grid, const std::vector<Cell>& holding, const I
 }  // namespace
 
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const StagingOptions& options,
-                                 const Termination& stop) {
+                                 const Instance& inst, const Termination& stop) {
   const Grid& grid = graph.grid();
   if (holding.size() < inst.size()) return {};
   std::vector<std::uint8_t> taken(holding.size(), 0);
   std::vector<Cell> out(inst.size(), kNoCell);
-  keep_goal_cells(grid, holding, inst, taken, out);
-  std::vector<std::int32_t> from_start(grid.size()), to_goal(grid.size());
+  std::vector<std::int32_t> slot(grid.size(), -1);
+  for (std::size_t k = 0; k < holding.size(); ++k) slot[holding[k]] = static_cast<std::int32_t>(k);
+  keep_goal_cells(slot, inst, taken, out);
+  const std::vector<std::uint8_t>& moves = graph.move_mask();
+  // A cell the search reaches leads to the goal; the robot reaches it when it is in the start's
+  // strongly connected component.
+  const StrongComponents comp = strong_components(grid, moves);
+  std::vector<std::uint32_t> seen(grid.size(), 0);
   std::vector<Cell> queue;
   for (std::size_t i = 0; i < inst.size(); ++i) {
     if (out[i] != kNoCell) continue;
     if (stop.time_up()) return {};
-    bfs(grid, graph.move_mask(), inst.starts[i], false, from_start, queue);
-    bfs(grid, graph.move_mask(), inst.goals[i], true, to_goal, queue);
-    std::int64_t best_cost = std::numeric_limits<std::int64_t>::max();
-    std::size_t best = holding.size();
-    for (std::size_t k = 0; k < holding.size(); ++k) {
-      const Cell h = holding[k];
-      if (taken[k] || from_start[h] == kFar || to_goal[h] == kFar) continue;
-      const std::int64_t cost = std::int64_t{from_start[h]} + std::int64_t{options.goal_weight} * to_goal[h];
-      if (cost < best_cost) {
-        best_cost = cost;
-        best = k;
+    // Breadth first from the goal against the moves, to the first free holding cell.
+    const auto mark = static_cast<std::uint32_t>(i + 1);
+    const std::int32_t home = comp.label[inst.starts[i]];
+    queue.assign(1, inst.goals[i]);
+    seen[inst.goals[i]] = mark;
+    for (std::size_t head = 0; head < queue.size() && out[i] == kNoCell; ++head) {
+      const Cell c = queue[head];
+      const std::int32_t k = slot[c];
+      if (k >= 0 && !taken[static_cast<std::size_t>(k)] && comp.label[c] == home) {
+        taken[static_cast<std::size_t>(k)] = 1;
+        out[i] = c;
+        break;
+      }
+      for (Move m : kMoves) {
+        const Cell d = grid.step(c, m);
+        if (d == kNoCell || !grid.is_free(d) || seen[d] == mark || !(moves[d] & opposite(m))) continue;
+        seen[d] = mark;
+        queue.push_back(d);
       }
     }
-    if (best == holding.size()) return {};
-    taken[best] = 1;
-    out[i] = holding[best];
+    if (out[i] == kNoCell) return {};
   }
   return out;
 }

@@ -116,8 +116,8 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
       testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 1000);
   PlanOptions opt;
   opt.time_limit_s = 300;
-  opt.attempts = 2;           // the scheduler, then staging
-  opt.lacam.max_nodes = 500;  // keep the finishing search of the first attempt short
+  opt.attempts = 2;           // the scheduler and staging
+  opt.lacam.max_nodes = 500;  // keep the finishing search of the scheduler's run short
   opt.last_search = false;
   opt.stage = false;
   const PlanResult without = solve(bg, inst, opt);
@@ -126,22 +126,32 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   EXPECT_TRUE(without.metrics.finisher.used);  // no staging to take over: the search ran
   EXPECT_EQ(without.metrics.staging.took_over_from, 0U);
 
+  // 1000 robots on 5,699 free cells is above StagingOptions::first_density: staging goes first.
   opt.stage = true;
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_TRUE(res.metrics.validated);
+  EXPECT_EQ(res.metrics.attempts, 1);
   EXPECT_TRUE(res.metrics.staging.used);
   EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
+  EXPECT_EQ(res.metrics.staging.took_over_from, 0U);
   EXPECT_GE(res.metrics.staging.holding_cells, inst.size());
   EXPECT_TRUE(res.metrics.staging.compressed);
   EXPECT_DOUBLE_EQ(res.metrics.success_rate, 1.0);
   // Compression never lengthens: the plan is at most the two halves' makespans.
   EXPECT_LE(res.metrics.makespan, res.metrics.staging.forward_steps + res.metrics.staging.backward_steps);
-  // The first run left more robots than its search takes on, so staging took over at once.
-  EXPECT_GT(res.metrics.staging.took_over_from, opt.staging.search_unfinished);
 
-  // With the rule off the search runs first; staging still makes the same plan after it.
+  // Scheduler first: it leaves more robots than its search takes on, so staging takes over at
+  // once, and makes the same plan.
+  opt.staging.first_density = 0;
+  const PlanResult second = solve(bg, inst, opt);
+  ASSERT_EQ(second.status, PlanStatus::kSolved) << second.message;
+  EXPECT_EQ(second.metrics.attempts, 2);
+  EXPECT_GT(second.metrics.staging.took_over_from, opt.staging.search_unfinished);
+  EXPECT_EQ(second.solution.paths, res.solution.paths);
+
+  // With the take-over off the search runs first; staging still makes the same plan after it.
   opt.staging.search_unfinished = 0;
   const PlanResult searched = solve(bg, inst, opt);
   ASSERT_EQ(searched.status, PlanStatus::kSolved) << searched.message;

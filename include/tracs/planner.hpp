@@ -57,7 +57,8 @@ struct PlanOptions {
   // stay: when scheduler + search end unsolved, up to this many attempts in all (planner.cpp,
   // kAttemptOrder): staging through holding cells (staging.hpp), three more scheduler runs,
   // each with one setting changed, then safe parking from the start (parking_pibt.hpp) with the
-  // search behind it. 1: no retry, at most 6.
+  // search behind it. In a dense fleet staging comes first (StagingOptions::first_density).
+  // 1: no retry, at most 6.
   int attempts = 6;
   bool stage = true;  // the staging attempt (off: skipped)
   StagingOptions staging;
@@ -83,12 +84,14 @@ struct PlanMetrics {
   std::int64_t flowtime = 0;     // sum of finish steps (sum of costs, stay semantics)
   double planning_ms = 0;        // routing + scheduling wall time
   double graph_ms = 0;           // routing-graph construction, reported beside it
-  double routing_ms = 0;         // of planning_ms: hybrid routing (+ refinement)
-  double scheduling_ms = 0;      // of planning_ms: the EdgeScheduler
+  double routing_ms = 0;         // of planning_ms: hybrid routing (+ refinement) of the
+                                 // direct routes, 0 when no scheduler run needed them
+  double scheduling_ms = 0;      // of planning_ms: the attempts (scheduler, staging, ...)
   std::int64_t cell_visits = 0;  // cells entered, over all robots
   std::int64_t contention_events = 0;
   std::int64_t lower_bound = 0;   // sum of BFS distances start -> goal
-  std::int64_t route_length = 0;  // sum of planned route moves before scheduling
+  std::int64_t route_length = 0;  // sum of planned route moves before scheduling (staged
+                                  // first: the two halves' routes)
   std::array<QualityBucket, 4> path_quality;
   ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;

@@ -34,10 +34,12 @@ struct StagingOptions {
   // the search finished no run it took over with more than 11 robots left (0 of 32), and it
   // spends about 1.3 s failing at N = 1000.
   std::size_t search_unfinished = 16;
-  // Assignment cost moves(start -> h) + goal_weight x moves(h -> goal). A cell near the goal
-  // keeps the second half short, and the joined plan's arrivals early: 10-20 random-1..4 at
-  // N = 1000, flowtime 290,567-296,190 with weight 1 and 203,300-212,669 with 4.
-  int goal_weight = 4;
+  // Staging runs before the scheduler when the robots are at least this share of the free
+  // cells and the holding cells fit them all (0: never first). At such densities the scheduler
+  // and its search left robots in every run we measured (warehouse-10-20-10-2-1 N = 750 and
+  // 1000, warehouse-20-40-10-2-1 N = 2,800, the 81x125 preset N = 800 and 1,100), so the plan
+  // was staging's anyway; below about 9% the scheduler's plans are the better ones.
+  double first_density = 0.12;
 };
 
 struct StagingReport {
@@ -45,6 +47,7 @@ struct StagingReport {
   PlanStatus status = PlanStatus::kSolved;
   std::size_t holding_cells = 0;                       // cells the lattice offers
   std::int64_t forward_steps = 0, backward_steps = 0;  // the halves' makespans
+  std::int64_t route_length = 0;                       // the halves' route moves, summed
   bool compressed = false;                             // plan_compression.hpp shortened the join
   // Robots the first scheduler run left when staging took over without its finishing search
   // (StagingOptions::search_unfinished); 0 when that search ran or the run finished.
@@ -61,12 +64,14 @@ std::vector<Cell> holding_cells(const RoutingGraph& graph, int period);
 RoutingGraph reversed_graph(const RoutingGraph& graph);
 
 // One holding cell per robot. A robot whose goal is a holding cell keeps it; the others, in
-// index order, take the free one that minimises moves(start -> h) + options.goal_weight x
-// moves(h -> goal). Empty when there are fewer cells than robots, a robot reaches none, or the
-// deadline passed (polled per robot).
+// index order, take the free one nearest to their goal (fewest moves h -> goal) among those
+// their start reaches. A cell near the goal keeps the second half short and the joined plan's
+// arrivals early (warehouse-10-20-10-2-1 random-1..4 at N = 1000: flowtime 290,567-296,190 when
+// the cost was moves(start -> h) + moves(h -> goal), 203,588-208,266 nearest to the goal).
+// Empty when there are fewer cells than robots, a robot reaches none, or the deadline passed
+// (polled per robot).
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const StagingOptions& options,
-                                 const Termination& stop);
+                                 const Instance& inst, const Termination& stop);
 
 // forward[i] (start -> h_i) and backward[i] (goal -> h_i, on the reversed graph) joined into
 // one timed path start -> goal: forward padded to its makespan, then backward reversed in time
