@@ -34,18 +34,26 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
   for (std::size_t r = 0; r < n; ++r) {
     std::fill(robot.begin() + first[r], robot.begin() + first[r + 1], static_cast<std::int32_t>(r));
   }
-  // pred[v]: the visit of cells[v] just before v, or -1. Visits sorted by (cell, entry step).
+  std::size_t makespan = 0;
+  for (const auto& p : paths) makespan = std::max(makespan, p.size());
+  // pred[v]: the visit of cells[v] just before v, or -1. Visits ordered by (cell, entry step):
+  // two stable counting sorts, by step and then by cell.
+  const auto sorted_by = [](const std::vector<std::int32_t>& in, std::size_t keys, auto key) {
+    std::vector<std::int32_t> count(keys + 1, 0), out(in.size());
+    for (std::int32_t v : in) ++count[static_cast<std::size_t>(key(v)) + 1];
+    for (std::size_t k = 1; k <= keys; ++k) count[k] += count[k - 1];
+    for (std::int32_t v : in) out[static_cast<std::size_t>(count[static_cast<std::size_t>(key(v))]++)] = v;
+    return out;
+  };
   std::vector<std::int32_t> order(cells.size());
   for (std::size_t v = 0; v < order.size(); ++v) order[v] = static_cast<std::int32_t>(v);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return cells[a] != cells[b] ? cells[a] < cells[b] : entered[a] < entered[b];
-  });
+  const Cell top = cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end());
+  order = sorted_by(order, makespan, [&](std::int32_t v) { return entered[v]; });
+  order = sorted_by(order, static_cast<std::size_t>(top) + 1, [&](std::int32_t v) { return cells[v]; });
   std::vector<std::int32_t> pred(cells.size(), -1);
   for (std::size_t k = 1; k < order.size(); ++k) {
     if (cells[order[k]] == cells[order[k - 1]]) pred[order[k]] = order[k - 1];
   }
-  std::size_t makespan = 0;
-  for (const auto& p : paths) makespan = std::max(makespan, p.size());
   std::vector<std::int32_t> at(first.begin(), first.end() - 1);  // node each robot stands on
   std::vector<std::vector<Cell>> out(n);
   for (std::size_t r = 0; r < n; ++r) {
@@ -53,7 +61,9 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
     out[r].push_back(cells[at[r]]);
   }
   std::vector<std::uint8_t> moves(n, 0);
-  std::vector<std::int32_t> waiting;
+  std::vector<std::int32_t> waiting, dropped;
+  // Robots that may move only if robot x does: head[x], then next[...] (-1 ends).
+  std::vector<std::int32_t> head(n, -1), next(n, -1), blocker(n, -1);
   const auto gone = [&](std::int32_t v) { return at[robot[v]] > v; };
   // Bounded: a valid plan replays in at most its own makespan.
   for (std::size_t step = 0;; ++step) {
@@ -64,23 +74,40 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
     }
     if (waiting.empty()) break;
     if (step >= makespan) return false;
-    // The largest set of robots that may move: drop those whose next cell's previous visitor
-    // has not left it and is not leaving now (other than into this robot's cell: a swap);
-    // repeat until nothing changes (a rotation keeps all its members).
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::int32_t r : waiting) {
-        if (!moves[r]) continue;
-        const std::int32_t p = pred[at[r] + 1];
-        if (p < 0 || gone(p)) continue;
-        const std::int32_t q = robot[p];
-        const bool leaving = at[q] == p && moves[q] && cells[p + 1] != cells[at[r]];
-        if (!leaving) {
+    // The largest set of robots that may move. A robot may not when its next cell's previous
+    // visitor has yet to come, stays, or would swap with it; nor when that visitor may not.
+    // Dropping runs along those dependencies once; a rotation keeps all its members.
+    dropped.clear();
+    for (std::int32_t r : waiting) {
+      head[r] = -1;
+      const std::int32_t p = pred[at[r] + 1];
+      if (p < 0 || gone(p)) continue;
+      const std::int32_t q = robot[p];
+      if (at[q] == p && moves[q] && cells[p + 1] != cells[at[r]]) {
+        next[r] = -2;  // linked below, once every head is reset
+        blocker[r] = q;
+      } else {
+        dropped.push_back(r);
+        blocker[r] = -1;
+      }
+    }
+    for (std::int32_t r : waiting) {
+      if (next[r] != -2) continue;
+      next[r] = head[blocker[r]];
+      head[blocker[r]] = r;
+    }
+    for (std::int32_t r : dropped) moves[r] = 0;
+    while (!dropped.empty()) {
+      const std::int32_t x = dropped.back();
+      dropped.pop_back();
+      for (std::int32_t r = head[x]; r >= 0; r = next[r]) {
+        if (moves[r]) {
           moves[r] = 0;
-          changed = true;
+          dropped.push_back(r);
         }
       }
     }
+    for (std::int32_t r : waiting) next[r] = -1;
     bool any = false;
     for (std::int32_t r : waiting) {
       if (moves[r]) {
