@@ -159,5 +159,25 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   EXPECT_EQ(searched.solution.paths, res.solution.paths);
 }
 
+TEST(Planner, StagingGoesFirstOnlyInADenseFleet) {
+  // warehouse-10-20-10-2-1 (5,699 free cells), random-1: 100 robots (1.8%) are the scheduler's,
+  // 500 (8.8%) are above StagingOptions::first_density and staging plans them straight away.
+  for (const std::size_t n : {std::size_t{100}, std::size_t{500}}) {
+    const auto [inst, bg] =
+        testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", n);
+    PlanOptions opt;
+    opt.time_limit_s = 300;
+    const PlanResult res = solve(bg, inst, opt);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+    expect_valid_plan(bg.graph, inst, res.solution);
+    const bool dense = static_cast<double>(n) >= opt.staging.first_density * 5699;
+    EXPECT_EQ(dense, n == 500);
+    EXPECT_EQ(res.metrics.staging.used, dense) << n;
+    EXPECT_EQ(res.metrics.attempts, 1) << n;
+    EXPECT_EQ(res.metrics.routing_ms > 0, !dense) << n;  // no direct routes when staged first
+    EXPECT_GT(res.metrics.route_length, 0) << n;
+  }
+}
+
 }  // namespace
 }  // namespace tracs

@@ -35,11 +35,12 @@ struct StagingOptions {
   // spends about 1.3 s failing at N = 1000.
   std::size_t search_unfinished = 16;
   // Staging runs before the scheduler when the robots are at least this share of the free
-  // cells and the holding cells fit them all (0: never first). At such densities the scheduler
-  // and its search left robots in every run we measured (warehouse-10-20-10-2-1 N = 750 and
-  // 1000, warehouse-20-40-10-2-1 N = 2,800, the 81x125 preset N = 800 and 1,100), so the plan
-  // was staging's anyway; below about 9% the scheduler's plans are the better ones.
-  double first_density = 0.12;
+  // cells and the holding cells fit them all (0: never first). Measured (scheduler first
+  // against staging alone, flowtime): warehouse-20-40-10-2-1 at 7.1% the scheduler's plans are
+  // a quarter shorter (388,749 vs 518,757), at 8.9% it leaves robots and staging makes the plan
+  // either way; on warehouse-10-20-10-2-1 at 8.8% staging is as good or better in 5 of 6 scens
+  // and 35-50 ms against 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
+  double first_density = 0.085;
 };
 
 struct StagingReport {
