@@ -7,13 +7,18 @@
 
 namespace tracs {
 
-void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const Termination& stop) {
+void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const Termination& stop,
+                  bool with_distances) {
   PlanMetrics& m = res.metrics;
   const std::size_t n = inst.size();
   std::size_t done = 0;
   std::array<std::vector<double>, kPathQualityBuckets.size()> ratios;
   GridDistance distance(grid);
-  bool distances = true;  // false once the deadline has passed: no more searches
+  bool distances = with_distances;  // false once the deadline has passed: no more searches
+  if (!distances) {
+    m.distances_complete = false;
+    m.lower_bound = -1;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (distances && (i % 64) == 0 && stop.time_up()) {
       distances = false;

@@ -18,7 +18,8 @@
 namespace tracs {
 
 // plan_metrics.cpp; stops the distance searches once `stop`'s deadline has passed.
-void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const Termination& stop);
+void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const Termination& stop,
+                  bool with_distances);
 
 namespace {
 
@@ -363,7 +364,7 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   }
   if (!routes.made) res.metrics.route_length = res.metrics.staging.route_length;  // staged first
 
-  fill_metrics(grid, inst, res, stop);
+  fill_metrics(grid, inst, res, stop, options.distance_metrics);
   if (res.status == PlanStatus::kSolved && options.validate) {
     if (time_up_in("the metrics, before validation")) return finish();
     const ValidationReport report = validate_solution(grid, inst, res.solution);

@@ -69,6 +69,9 @@ struct PlanOptions {
   // Small puzzle-like instances need far more configurations than a finishing search keeps.
   bool last_search = true;
   bool validate = true;  // run the independent validator on the result (not timed)
+  // The lower bound and path quality of the metrics: a grid search per robot. Off: lower_bound
+  // -1 and distances_complete false (staging's halves, whose bounds nobody reads).
+  bool distance_metrics = true;
 };
 
 // Path quality of one distance bucket (SPEC §2): executed moves / BFS distance.
