@@ -11,8 +11,10 @@
 //   backward: goals  -> holding cells, on the routing graph with every move reversed.
 // The plan is the forward plan, then the backward plan played in reverse. Reversing time turns
 // moves of the reversed graph into allowed moves and keeps vertex and swap conflicts away, so
-// the joined plan is valid whenever both halves are. Its flowtime is high (every robot goes
-// through the holding area), which is why the planner tries it only after the direct attempts.
+// the joined plan is valid whenever both halves are. Its flowtime is higher than the direct
+// attempts' where those succeed (every robot detours through a holding cell), so the planner
+// tries it first only in a dense fleet (StagingOptions::first_density), else after the first
+// scheduler run.
 #pragma once
 
 #include <cstdint>
