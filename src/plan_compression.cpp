@@ -62,8 +62,8 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
   }
   std::vector<std::uint8_t> moves(n, 0);
   std::vector<std::int32_t> waiting, dropped;
-  // Robots that may move only if robot x does: head[x], then next[...] (-1 ends).
-  std::vector<std::int32_t> head(n, -1), next(n, -1), blocker(n, -1);
+  // Robots that may move only if robot x does, this step: head[x], then next[...] (-1 ends).
+  std::vector<std::int32_t> head(n, -1), next(n, -1);
   const auto gone = [&](std::int32_t v) { return at[robot[v]] > v; };
   // Bounded: a valid plan replays in at most its own makespan.
   for (std::size_t step = 0;; ++step) {
@@ -78,23 +78,17 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
     // visitor has yet to come, stays, or would swap with it; nor when that visitor may not.
     // Dropping runs along those dependencies once; a rotation keeps all its members.
     dropped.clear();
+    for (std::int32_t r : waiting) head[r] = -1;
     for (std::int32_t r : waiting) {
-      head[r] = -1;
       const std::int32_t p = pred[at[r] + 1];
       if (p < 0 || gone(p)) continue;
       const std::int32_t q = robot[p];
       if (at[q] == p && moves[q] && cells[p + 1] != cells[at[r]]) {
-        next[r] = -2;  // linked below, once every head is reset
-        blocker[r] = q;
+        next[r] = head[q];  // r moves only if q does
+        head[q] = r;
       } else {
         dropped.push_back(r);
-        blocker[r] = -1;
       }
-    }
-    for (std::int32_t r : waiting) {
-      if (next[r] != -2) continue;
-      next[r] = head[blocker[r]];
-      head[blocker[r]] = r;
     }
     for (std::int32_t r : dropped) moves[r] = 0;
     while (!dropped.empty()) {
@@ -107,7 +101,6 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
         }
       }
     }
-    for (std::int32_t r : waiting) next[r] = -1;
     bool any = false;
     for (std::int32_t r : waiting) {
       if (moves[r]) {
