@@ -111,8 +111,8 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
 // Staging through holding cells comes second: where the map has open areas it solves what the
 // others do not (N=1000 there: 25 of 25, the others none), in well under a second, while a
 // scheduler re-run at that density can take most of a minute (81x125 preset, N=1111, seed 2:
-// 50 s with lookahead 4). In a dense fleet it comes first (StagingOptions::first_density). Safe parking from
-// the start, then the search, is the last (18 of the 25 at N=500 alone).
+// 50 s with lookahead 4). In a dense fleet it comes first (StagingOptions::first_density).
+// Safe parking from the start, then the search, is the last (18 of the 25 at N=500 alone).
 enum class Attempt { kScheduler, kStaging, kLookahead, kNoGoalAvoidance, kParkPenalty, kParking };
 constexpr std::array<Attempt, 6> kAttemptOrder = {Attempt::kScheduler,   Attempt::kStaging,
                                                   Attempt::kLookahead,   Attempt::kNoGoalAvoidance,
@@ -240,19 +240,23 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     if (!holding) holding = holding_cells(graph, options.staging.period);
     return *holding;
   };
-  const bool staging_on = stay && attempts > 1 && options.stage;
+  // Staging can plan every robot: it is on, an attempt, and has a holding cell for each.
+  const auto staging_fits = [&] {
+    return stay && attempts > 1 && options.stage && holding_once().size() >= inst.size();
+  };
   const double density = static_cast<double>(inst.size()) /
                          static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
-  const bool stage_first = staging_on && options.staging.first_density > 0 &&
-                           density >= options.staging.first_density && holding_once().size() >= inst.size();
+  const bool stage_first =
+      options.staging.first_density > 0 && density >= options.staging.first_density && staging_fits();
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);
-  // The first run hands a heavily unfinished end to staging, the next attempt, instead of a
-  // finishing search that would fail (StagingOptions::search_unfinished).
+  // The first scheduler run hands a heavily unfinished end to staging, the next attempt,
+  // instead of a finishing search that would fail (StagingOptions::search_unfinished).
   const std::size_t hand_over_above = options.staging.search_unfinished;
   const std::function<bool(std::size_t)> staging_takes_over = [&](std::size_t unfinished) {
-    return staging_on && !stage_first && hand_over_above > 0 && unfinished > hand_over_above &&
-           holding_once().size() >= inst.size();
+    if (hand_over_above == 0 || unfinished <= hand_over_above || !staging_fits()) return false;
+    res.metrics.staging.took_over_from = unfinished;
+    return true;
   };
   ScheduleResult best;
   lacam::Store store;  // every search of this solve() reuses its blocks
@@ -275,10 +279,6 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
             : schedule_and_finish(store, graph, inst, a, stop,
                                   a.avoid_goals && stay ? routes.refined : routes.raw, report,
                                   k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{});
-    if (k == 0 && kind == Attempt::kScheduler && sched.status == PlanStatus::kNoProgress &&
-        a.finish_with_search && !report.used) {
-      res.metrics.staging.took_over_from = static_cast<std::size_t>(count_unfinished(sched));
-    }
     report.attempt = k;
     ++res.metrics.attempts;
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
