@@ -24,7 +24,7 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
   half.stage = false;
   half.last_search = false;
   // Holding cells lie off the streets, so routes seldom cross one parked early; refining them
-  // cost a quarter of the staging time (10-20, random-1..4 at N = 1000: 124-167 ms without,
+  // cost a quarter of the staging time (10-20, random-1..4 at N = 1000, a scratch build: 124-167 ms without,
   // 154-203 with, flowtime 190,921-198,002 against 197,713-206,158).
   half.avoid_goals = false;
   half.validate = false;  // the joined plan is validated as a whole

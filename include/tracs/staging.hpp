@@ -33,15 +33,15 @@ struct StagingOptions {
   // When the first scheduler run ends with more robots unfinished than this and the holding
   // cells can take every robot, staging follows at once, without that run's finishing search
   // (0: the search always runs). On warehouse-10-20-10-2-1, random-1..25 at N = 500 and 750,
-  // the search finished no run it took over with more than 11 robots left (0 of 32), and it
+  // the search finished no run it took over with more than 11 robots left (0 of 28), and it
   // spends about 1.3 s failing at N = 1000.
   std::size_t search_unfinished = 16;
   // Staging runs before the scheduler when the robots are at least this share of the free
-  // cells and the holding cells fit them all (0: never first). Measured (scheduler first
-  // against staging alone, flowtime): warehouse-20-40-10-2-1 at 7.1% the scheduler's plans are
-  // a quarter shorter (388,749 vs 518,757), at 8.9% it leaves robots and staging makes the plan
-  // either way; on warehouse-10-20-10-2-1 at 8.8% staging is as good or better in 5 of 6 scens
-  // and 35-50 ms against 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
+  // cells and the holding cells fit them all (0: never first). Measured with a scratch driver
+  // (scheduler first against staging alone, flowtime): warehouse-20-40-10-2-1 at 7.1% the scheduler's plans
+  // are a quarter shorter (388,749 vs 518,757), at 8.9% it leaves robots and staging makes the plan either
+  // way; on warehouse-10-20-10-2-1 at 8.8% staging is as good or better in 5 of 6 scens and 35-50 ms against
+  // 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
   double first_density = 0.085;
 };
 
@@ -69,8 +69,9 @@ RoutingGraph reversed_graph(const RoutingGraph& graph);
 // One holding cell per robot. A robot whose goal is a holding cell keeps it; the others, in
 // index order, take the free one nearest to their goal (fewest moves h -> goal) among those
 // their start reaches. A cell near the goal keeps the second half short and the joined plan's
-// arrivals early (warehouse-10-20-10-2-1 random-1..4 at N = 1000: flowtime 290,567-296,190 when
-// the cost was moves(start -> h) + moves(h -> goal), 203,588-208,266 nearest to the goal).
+// arrivals early (warehouse-10-20-10-2-1 random-1..4 at N = 1000, a scratch build: flowtime
+// 290,567-296,190 when the cost was moves(start -> h) + moves(h -> goal), 203,588-208,266
+// nearest to the goal).
 // Empty when there are fewer cells than robots, a robot reaches none, or the deadline passed
 // (polled per robot).
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
