@@ -88,9 +88,10 @@ int run_plan(PlanArgs& args) {
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} parking={}\n",
+      "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
+      "parking={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
-      m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.graph_ms, m.peak_rss_mb,
+      m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished)
                       : std::string("unused"),

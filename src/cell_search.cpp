@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <functional>
 
 namespace tracs {
 
@@ -28,27 +27,33 @@ bool CellSearch::find(Cell from, Cell to, const SearchCosts& costs, std::vector<
   }
   const int tx = to % width_;
   const int ty = to / width_;
-  auto h = [&](Cell c) { return std::abs(c % width_ - tx) + std::abs(c / width_ - ty); };
-  // Key: f in the high bits, cell id in the low 32 bits (deterministic ties).
-  auto key = [](std::int64_t f, Cell c) {
-    return (static_cast<std::uint64_t>(f) << 32) | static_cast<std::uint32_t>(c);
+  // Key: f in the high 32 bits, then the higher cost so far first: on the many equal-f cells of
+  // a grid, the deeper one leads to the target instead of flooding the f-level.
+  auto key = [](std::int64_t f, std::int32_t g) {
+    return (static_cast<std::uint64_t>(f) << 32) | ~static_cast<std::uint32_t>(g);
+  };
+  // The min-heap's order: key, then cell id (deterministic ties).
+  const auto after = [](const Open& a, const Open& b) {
+    return a.key != b.key ? a.key > b.key : a.cell > b.cell;
   };
   heap_.clear();
   seen_[from] = stamp_;
   cost_[from] = 0;
   steps_[from] = 0;
   parent_[from] = kNoCell;
-  heap_.push_back(key(h(from), from));
-  const auto cmp = std::greater<std::uint64_t>();
+  heap_.push_back({key(std::abs(from % width_ - tx) + std::abs(from / width_ - ty), 0), from});
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const Cell c = static_cast<Cell>(heap_.back() & 0xffffffffu);
+    std::pop_heap(heap_.begin(), heap_.end(), after);
+    const Cell c = heap_.back().cell;
     heap_.pop_back();
     if (closed_[c] == stamp_) continue;
     closed_[c] = stamp_;
     if (c == to) break;
     if (max_expansions != 0 && ++expansions_ > max_expansions) return false;
     const std::uint8_t moves = graph_->moves(c);
+    // One division per expansion: the neighbours' distances to the target follow from c's.
+    const int cx = c % width_;
+    const int cy = c / width_;
     for (Move m : kMoves) {
       if (!(moves & m)) continue;
       const Cell n = grid.step(c, m);
@@ -63,8 +68,10 @@ bool CellSearch::find(Cell from, Cell to, const SearchCosts& costs, std::vector<
       cost_[n] = g;
       steps_[n] = steps_[c] + 1;
       parent_[n] = c;
-      heap_.push_back(key(g + h(n), n));
-      std::push_heap(heap_.begin(), heap_.end(), cmp);
+      const int nx = cx + (m == kEast) - (m == kWest);
+      const int ny = cy + (m == kSouth) - (m == kNorth);
+      heap_.push_back({key(g + std::abs(nx - tx) + std::abs(ny - ty), g), n});
+      std::push_heap(heap_.begin(), heap_.end(), after);
     }
   }
   if (closed_[to] != stamp_) return false;

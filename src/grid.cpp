@@ -15,27 +15,22 @@ Grid::Grid(int width, int height, std::vector<std::uint8_t> free_mask)
   }
   free_count_ = static_cast<std::size_t>(
       std::count_if(free_.begin(), free_.end(), [](std::uint8_t v) { return v != 0; }));
-}
-
-Cell Grid::step(Cell c, Move m) const {
-  const int x = c % width_;
-  const int y = c / width_;
-  Cell n = kNoCell;
-  switch (m) {
-    case kEast:
-      n = x + 1 < width_ ? c + 1 : kNoCell;
-      break;
-    case kWest:
-      n = x > 0 ? c - 1 : kNoCell;
-      break;
-    case kSouth:
-      n = y + 1 < height_ ? c + width_ : kNoCell;
-      break;
-    case kNorth:
-      n = y > 0 ? c - width_ : kNoCell;
-      break;
+  delta_[kEast] = 1;
+  delta_[kWest] = -1;
+  delta_[kSouth] = width_;
+  delta_[kNorth] = -width_;
+  open_.assign(free_.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const Cell c = cell({x, y});
+      std::uint8_t bits = 0;
+      if (x + 1 < width_ && free_[c + 1]) bits |= kEast;
+      if (x > 0 && free_[c - 1]) bits |= kWest;
+      if (y + 1 < height_ && free_[c + width_]) bits |= kSouth;
+      if (y > 0 && free_[c - width_]) bits |= kNorth;
+      open_[c] = bits;
+    }
   }
-  return (n != kNoCell && free_[n]) ? n : kNoCell;
 }
 
 std::uint8_t Grid::move_between(Cell a, Cell b) const {

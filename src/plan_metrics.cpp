@@ -64,6 +64,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
   j["makespan"] = m.makespan;
   j["flowtime"] = m.flowtime;
   j["planning_ms"] = m.planning_ms;
+  j["check_ms"] = m.check_ms;
   j["graph_ms"] = m.graph_ms;
   j["routing_ms"] = m.routing_ms;
   j["scheduling_ms"] = m.scheduling_ms;

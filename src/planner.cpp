@@ -317,8 +317,15 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
                               options.time_limit_s, phase, ms_since(clock_start));
     return true;
   };
+  // Planning time ends with the complete plan (SPEC 2); the metrics and the self-check after it
+  // are timed apart, as check_ms.
+  std::optional<Clock::time_point> planned;
   auto finish = [&] {
-    res.metrics.planning_ms = ms_since(t0);
+    if (planned) {
+      res.metrics.check_ms = ms_since(*planned);
+    } else {
+      res.metrics.planning_ms = ms_since(t0);
+    }
     res.metrics.peak_rss_mb = peak_rss_mb();
     return res;
   };
@@ -363,6 +370,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
   }
   if (!routes.made) res.metrics.route_length = res.metrics.staging.route_length;  // staged first
+  planned = Clock::now();
+  res.metrics.planning_ms = std::chrono::duration<double, std::milli>(*planned - t0).count();
 
   fill_metrics(grid, inst, res, stop, options.distance_metrics);
   if (res.status == PlanStatus::kSolved && options.validate) {

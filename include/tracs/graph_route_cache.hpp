@@ -24,17 +24,32 @@ struct GraphRoute {
 struct GraphSearchScratch {
   std::vector<std::int32_t> g;
   std::vector<std::int32_t> parent_edge;
+  std::vector<std::int32_t> parent;  // junction the parent edge leaves
   std::vector<std::uint32_t> stamp;
   std::uint32_t generation = 0;
 };
 
+// The routing graph as flat arrays over junction indices: the search's inner loop reads
+// these instead of walking RoutingEdge objects and dividing cells into coordinates.
+struct JunctionArcs {
+  explicit JunctionArcs(const RoutingGraph& graph);
+  std::vector<Point> at;             // each junction's coordinates
+  std::vector<std::int32_t> begin;   // the arcs of junction j are [begin[j], begin[j + 1])
+  std::vector<std::int32_t> to;      // per arc: the junction it reaches,
+  std::vector<std::int32_t> length;  // its moves,
+  std::vector<std::int32_t> edge;    // and its edge id
+};
+
 // Shortest route between junction cells `from` and `to`; `expansions` counts popped nodes.
+GraphRoute graph_astar(const RoutingGraph& graph, const JunctionArcs& arcs, Cell from, Cell to,
+                       GraphSearchScratch& scratch, std::uint64_t& expansions);
+// The same, building the arcs for this one search.
 GraphRoute graph_astar(const RoutingGraph& graph, Cell from, Cell to, GraphSearchScratch& scratch,
                        std::uint64_t& expansions);
 
 class GraphRouteCache {
  public:
-  explicit GraphRouteCache(const RoutingGraph& graph) : graph_(graph) {}
+  explicit GraphRouteCache(const RoutingGraph& graph) : graph_(graph), arcs_(graph) {}
   // The route from junction cell `from` to junction cell `to`, from the cache or from A*.
   GraphRoute get(Cell from, Cell to, GraphSearchScratch& scratch, std::uint64_t& expansions, bool& hit);
   std::size_t size() const;
@@ -46,6 +61,7 @@ class GraphRouteCache {
     std::unordered_map<std::uint64_t, GraphRoute> routes;
   };
   const RoutingGraph& graph_;
+  JunctionArcs arcs_;
   std::array<Shard, kShards> shards_;
 };
 

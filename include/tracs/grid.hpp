@@ -54,8 +54,9 @@ class Grid {
   Cell cell(Point p) const { return p.y * width_ + p.x; }
   Point point(Cell c) const { return {c % width_, c / width_}; }
 
-  // The free neighbour of c in direction m, or kNoCell.
-  Cell step(Cell c, Move m) const;
+  // The free neighbour of c in direction m, or kNoCell. Inline and division-free: every
+  // search calls it in its inner loop.
+  Cell step(Cell c, Move m) const { return (open_[c] & m) ? c + delta_[m] : kNoCell; }
   // The move that takes a to its 4-neighbour b; 0 when they are not adjacent.
   std::uint8_t move_between(Cell a, Cell b) const;
 
@@ -64,6 +65,8 @@ class Grid {
   int height_ = 0;
   std::size_t free_count_ = 0;
   std::vector<std::uint8_t> free_;
+  std::vector<std::uint8_t> open_;  // per cell: the Move bits whose neighbour is in the grid and free
+  std::array<Cell, 9> delta_{};     // cell offset of each Move, indexed by its bit
 };
 
 // "(x,y)" of a cell, as failure messages name cells.

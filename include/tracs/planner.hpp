@@ -85,7 +85,8 @@ struct PlanMetrics {
   double success_rate = 0;       // robots finished / N
   std::int64_t makespan = 0;     // largest finish step (finished robots)
   std::int64_t flowtime = 0;     // sum of finish steps (sum of costs, stay semantics)
-  double planning_ms = 0;        // routing + scheduling wall time
+  double planning_ms = 0;        // routing + scheduling wall time, up to the complete plan (SPEC 2)
+  double check_ms = 0;           // after it: these metrics and the self-validation of the plan
   double graph_ms = 0;           // routing-graph construction, reported beside it
   double routing_ms = 0;         // of planning_ms: hybrid routing (+ refinement) of the
                                  // direct routes, 0 when no scheduler run needed them
