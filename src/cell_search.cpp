@@ -27,25 +27,15 @@ bool CellSearch::find(Cell from, Cell to, const SearchCosts& costs, std::vector<
   }
   const int tx = to % width_;
   const int ty = to / width_;
-  // Key: f in the high 32 bits, then the higher cost so far first: on the many equal-f cells of
-  // a grid, the deeper one leads to the target instead of flooding the f-level.
-  auto key = [](std::int64_t f, std::int32_t g) {
-    return (static_cast<std::uint64_t>(f) << 32) | ~static_cast<std::uint32_t>(g);
-  };
-  // The min-heap's order: key, then cell id (deterministic ties).
-  const auto after = [](const Open& a, const Open& b) {
-    return a.key != b.key ? a.key > b.key : a.cell > b.cell;
-  };
-  heap_.clear();
   seen_[from] = stamp_;
   cost_[from] = 0;
   steps_[from] = 0;
   parent_[from] = kNoCell;
-  heap_.push_back({key(std::abs(from % width_ - tx) + std::abs(from / width_ - ty), 0), from});
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), after);
-    const Cell c = heap_.back().cell;
-    heap_.pop_back();
+  const int h0 = std::abs(from % width_ - tx) + std::abs(from / width_ - ty);
+  open_.reset(h0);
+  open_.push(h0, from);
+  while (!open_.empty()) {
+    const Cell c = open_.pop().item;
     if (closed_[c] == stamp_) continue;
     closed_[c] = stamp_;
     if (c == to) break;
@@ -70,8 +60,7 @@ bool CellSearch::find(Cell from, Cell to, const SearchCosts& costs, std::vector<
       parent_[n] = c;
       const int nx = cx + (m == kEast) - (m == kWest);
       const int ny = cy + (m == kSouth) - (m == kNorth);
-      heap_.push_back({key(g + std::abs(nx - tx) + std::abs(ny - ty), g), n});
-      std::push_heap(heap_.begin(), heap_.end(), after);
+      open_.push(static_cast<std::int64_t>(g) + std::abs(nx - tx) + std::abs(ny - ty), n);
     }
   }
   if (closed_[to] != stamp_) return false;

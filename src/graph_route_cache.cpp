@@ -3,27 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 #include <functional>
-#include <queue>
 
 namespace tracs {
 
 namespace {
-
-// A search node's priority: lowest f first, ties by higher g (the deeper node: on the many
-// equal-f nodes of a grid-like graph this walks one route instead of flooding the f-level),
-// then lower junction index. f and the inverted g share one word, so most comparisons are one
-// integer compare.
-struct OpenEntry {
-  std::uint64_t fg;
-  std::int32_t j;
-  friend bool operator>(const OpenEntry& a, const OpenEntry& b) {
-    return a.fg != b.fg ? a.fg > b.fg : a.j > b.j;
-  }
-};
-
-std::uint64_t pack(int f, int g) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(f)) << 32) | ~static_cast<std::uint32_t>(g);
-}
 
 int manhattan(Point a, Point b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
 
@@ -59,27 +42,29 @@ GraphRoute graph_astar(const RoutingGraph& graph, const JunctionArcs& arcs, Cell
     s.parent_edge.assign(n, -1);
     s.parent.assign(n, -1);
     s.stamp.assign(n, 0);
+    s.closed.assign(n, 0);
     s.generation = 0;
   }
   if (++s.generation == 0) {  // wrapped: forget every old stamp
     std::fill(s.stamp.begin(), s.stamp.end(), 0);
+    std::fill(s.closed.begin(), s.closed.end(), 0);
     s.generation = 1;
   }
   const std::int32_t src = graph.junction_index(from);
   const std::int32_t dst = graph.junction_index(to);
   const Point goal = arcs.at[static_cast<std::size_t>(dst)];
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
   s.stamp[src] = s.generation;
   s.g[src] = 0;
   s.parent_edge[src] = -1;
-  open.push({pack(manhattan(arcs.at[static_cast<std::size_t>(src)], goal), 0), src});
+  const int h0 = manhattan(arcs.at[static_cast<std::size_t>(src)], goal);
+  s.open.reset(h0);
+  s.open.push(h0, src);
   GraphRoute out;
-  while (!open.empty()) {
-    const OpenEntry top = open.top();
-    open.pop();
-    const std::int32_t j = top.j;
-    const int gv = static_cast<int>(~static_cast<std::uint32_t>(top.fg));
-    if (gv != s.g[j]) continue;  // superseded
+  while (!s.open.empty()) {
+    const std::int32_t j = s.open.pop().item;
+    if (s.closed[j] == s.generation) continue;  // superseded
+    s.closed[j] = s.generation;
+    const int gv = s.g[j];
     ++expansions;
     if (j == dst) {
       out.cost = gv;
@@ -96,7 +81,7 @@ GraphRoute graph_astar(const RoutingGraph& graph, const JunctionArcs& arcs, Cell
         s.g[t] = ng;
         s.parent_edge[t] = arcs.edge[a];
         s.parent[t] = j;
-        open.push({pack(ng + manhattan(arcs.at[static_cast<std::size_t>(t)], goal), ng), t});
+        s.open.push(ng + manhattan(arcs.at[static_cast<std::size_t>(t)], goal), t);
       }
     }
   }

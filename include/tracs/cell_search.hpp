@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "tracs/bucket_queue.hpp"
 #include "tracs/routing_graph.hpp"
 
 namespace tracs {
@@ -29,9 +30,8 @@ class CellSearch {
 
   // Cheapest path from `from` to `to` (both included in `out`) along allowed moves. Entering
   // cell c costs 1 + penalty[c] (an empty span: no penalties). A* with the Manhattan heuristic,
-  // ties broken by the higher cost so far (the deeper node), then by cell id, so results are
-  // deterministic. Returns false (out emptied) when `to`
-  // is unreachable or more than `max_expansions` cells (0: no bound) were expanded.
+  // ties broken by the last pushed (bucket_queue.hpp), so results are deterministic. Returns false (out
+  // emptied) when `to` is unreachable or more than `max_expansions` cells (0: no bound) were expanded.
   bool find(Cell from, Cell to, std::span<const std::int32_t> penalty, std::vector<Cell>& out,
             std::size_t max_expansions = 0) {
     return find(from, to, SearchCosts{penalty, {}, 0, 0}, out, max_expansions);
@@ -50,11 +50,7 @@ class CellSearch {
   std::vector<std::uint32_t> seen_;
   std::vector<std::uint32_t> closed_;
   std::uint32_t stamp_ = 0;
-  struct Open {
-    std::uint64_t key;  // f in the high 32 bits, the inverted cost so far in the low ones
-    Cell cell;
-  };
-  std::vector<Open> heap_;
+  BucketQueue open_;
   std::size_t expansions_ = 0;
 };
 

@@ -1,7 +1,7 @@
 // A* on the directed routing graph (vertices = junctions, w(e) = length, Manhattan heuristic
 // between junctions) with the route cache of the TRACS paper (sec. II-B), keyed by the
 // ordered (entry, exit) junction pair. A hit returns exactly what a fresh search returns (the
-// search is deterministic: ties are broken by g and junction index), so a cache shared by many
+// search is deterministic: equal-f ties go to the last pushed), so a cache shared by many
 // threads cannot change any route.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "tracs/bucket_queue.hpp"
 #include "tracs/routing_graph.hpp"
 
 namespace tracs {
@@ -24,9 +25,11 @@ struct GraphRoute {
 struct GraphSearchScratch {
   std::vector<std::int32_t> g;
   std::vector<std::int32_t> parent_edge;
-  std::vector<std::int32_t> parent;  // junction the parent edge leaves
-  std::vector<std::uint32_t> stamp;
+  std::vector<std::int32_t> parent;   // junction the parent edge leaves
+  std::vector<std::uint32_t> stamp;   // g and parent are set in this generation
+  std::vector<std::uint32_t> closed;  // expanded in this generation
   std::uint32_t generation = 0;
+  BucketQueue open;
 };
 
 // The routing graph as flat arrays over junction indices: the search's inner loop reads
