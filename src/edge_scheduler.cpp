@@ -185,7 +185,9 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       out.message = *why;
       break;
     }
-    // Requests: the next cell of every moving robot's route (detours first, where cheap).
+    // Requests: the next cell of every moving robot's route (detours first, where cheap). Only
+    // these robots can move this step, so the loops up to the moves run over them alone.
+    s.active.clear();
     for (std::int32_t i = 0; i < n; ++i) {
       Robot& r = s.robots[i];
       if (r.phase != Phase::kMoving) {
@@ -193,6 +195,7 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
         s.req[i] = Request::kNone;
         continue;
       }
+      s.active.push_back(i);
       if (options_.variant == Variant::kStay && s.decision[r.cell]) {
         if (options_.parking_order) apply_gate(s, i);
         if (options_.detours) try_detour(s, i);
@@ -200,12 +203,12 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       s.want[i] = r.route[r.pos + 1];
       s.req[i] = Request::kAsked;
     }
-    for (std::int32_t i = 0; i < n; ++i) {
+    for (const std::int32_t i : s.active) {
       if (s.req[i] == Request::kAsked && !admit(s, i)) s.req[i] = Request::kHeld;
     }
     resolve_moves(s);
     movers.clear();
-    for (std::int32_t i = 0; i < n; ++i) {
+    for (const std::int32_t i : s.active) {
       if (s.want[i] == kNoCell) continue;
       Robot& r = s.robots[i];
       if (s.req[i] == Request::kMoves) {
@@ -216,7 +219,8 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
         ++r.wait;
       }
     }
-    for (std::int32_t i = n - 1; i >= 0; --i) {  // higher ids first: they step aside first
+    for (auto it = s.active.rbegin(); it != s.active.rend(); ++it) {  // higher ids step aside first
+      const std::int32_t i = *it;
       if (s.want[i] != kNoCell && s.req[i] != Request::kMoves) react(s, i);
     }
     for (std::int32_t i : movers) s.occ[s.robots[i].cell] = kNone;

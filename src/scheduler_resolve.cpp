@@ -7,7 +7,8 @@
 //  2. From every empty target cell, and every cell vacated by a robot that moves, the cell goes
 //     to the head of its queue of claimants: the longest-waiting robot, then the lowest id.
 //     That robot moves and its own cell is vacated in turn.
-// Each robot is handled a bounded number of times: O(N) per step, no allocation.
+// Each moving robot (s.active) is handled a bounded number of times: O(N) per step, no
+// allocation.
 #include "scheduler_state.hpp"
 
 namespace tracs::sched {
@@ -21,8 +22,7 @@ bool before(const State& s, std::int32_t a, std::int32_t b) {
 }
 
 void rotate_cycles(State& s) {
-  const auto n = static_cast<std::int32_t>(s.robots.size());
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (const std::int32_t i : s.active) {
     if (s.req[i] != Request::kAsked) continue;
     s.stack.clear();
     std::int32_t cur = i;
@@ -47,10 +47,9 @@ void rotate_cycles(State& s) {
 }  // namespace
 
 void resolve_moves(State& s) {
-  const auto n = static_cast<std::int32_t>(s.robots.size());
   rotate_cycles(s);
   // Claimant lists per target cell (robots not already rotating).
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (const std::int32_t i : s.active) {
     if (s.req[i] != Request::kVisited) continue;
     s.req[i] = Request::kAsked;
     const Cell c = s.want[i];
@@ -62,7 +61,7 @@ void resolve_moves(State& s) {
     s.claim[c] = i;
   }
   s.free_cells.clear();
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (const std::int32_t i : s.active) {
     if (s.req[i] == Request::kAsked && s.occ[s.want[i]] < 0 && s.freed_step[s.want[i]] != s.t) {
       s.freed_step[s.want[i]] = s.t;
       s.free_cells.push_back(s.want[i]);
@@ -83,7 +82,7 @@ void resolve_moves(State& s) {
       s.free_cells.push_back(vacated);
     }
   }
-  for (std::int32_t i = 0; i < n; ++i) {
+  for (const std::int32_t i : s.active) {
     if (s.req[i] == Request::kAsked) s.req[i] = Request::kStays;
   }
 }

@@ -67,6 +67,7 @@ struct State {
   std::vector<std::int32_t> goal_depth;  // per robot: index of its goal in its one-way edge
   std::vector<std::uint8_t> decision;    // per cell: more than one allowed move out
   // Per-step scratch, per robot.
+  std::vector<std::int32_t> active;  // the robots moving at the start of the step, ascending
   std::vector<Cell> want;
   std::vector<Request> req;
   std::vector<std::int32_t> stack_at;

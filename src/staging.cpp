@@ -40,20 +40,31 @@ bool rest_connected(const RoutingGraph& graph, const std::vector<Cell>& holding)
 
 std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
   const Grid& grid = graph.grid();
-  std::vector<Cell> best;
-  if (period < 2) return best;
-  for (int ry = 0; ry < period; ++ry) {
-    for (int rx = 0; rx < period; ++rx) {
-      std::vector<Cell> cells;
-      for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-        const Point p = grid.point(c);
-        if (p.x % period == rx || p.y % period == ry || !grid.is_free(c) || !open_3x3(grid, p)) continue;
-        cells.push_back(c);
-      }
-      if (cells.size() > best.size() && rest_connected(graph, cells)) best = std::move(cells);
-    }
+  if (period < 2) return {};
+  std::vector<Cell> open;  // cells whose 3x3 neighbourhood is free
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (grid.is_free(c) && open_3x3(grid, grid.point(c))) open.push_back(c);
   }
-  return best;
+  const auto lattice = [&](int offset) {  // offset = ry * period + rx
+    std::vector<Cell> cells;
+    for (const Cell c : open) {
+      const Point p = grid.point(c);
+      if (p.x % period != offset % period && p.y % period != offset / period) cells.push_back(c);
+    }
+    return cells;
+  };
+  // The connectivity check is the cost: try the offsets from the most cells down (ties in
+  // offset order) and keep the first whose other cells stay connected.
+  std::vector<std::pair<std::size_t, int>> offsets;
+  for (int k = 0; k < period * period; ++k) offsets.emplace_back(lattice(k).size(), k);
+  std::stable_sort(offsets.begin(), offsets.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [count, k] : offsets) {
+    if (count == 0) break;
+    std::vector<Cell> cells = lattice(k);
+    if (rest_connected(graph, cells)) return cells;
+  }
+  return {};
 }
 
 RoutingGraph reversed_graph(const RoutingGraph& graph) {
@@ -97,6 +108,14 @@ std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Ce
   // A cell the search reaches leads to the goal; the robot reaches it when it is in the start's
   // strongly connected component.
   const StrongComponents comp = strong_components(grid, moves);
+  // back[c]: the directions m whose neighbour d may move to c (the searches run against the moves).
+  std::vector<std::uint8_t> back(grid.size(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d != kNoCell && grid.is_free(c) && (moves[d] & opposite(m))) back[c] |= m;
+    }
+  }
   std::vector<std::uint32_t> seen(grid.size(), 0);
   std::vector<Cell> queue;
   for (std::size_t i = 0; i < inst.size(); ++i) {
@@ -116,8 +135,9 @@ std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Ce
         break;
       }
       for (Move m : kMoves) {
+        if (!(back[c] & m)) continue;
         const Cell d = grid.step(c, m);
-        if (d == kNoCell || !grid.is_free(d) || seen[d] == mark || !(moves[d] & opposite(m))) continue;
+        if (seen[d] == mark) continue;
         seen[d] = mark;
         queue.push_back(d);
       }
