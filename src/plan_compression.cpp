@@ -55,31 +55,27 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
     if (cells[order[k]] == cells[order[k - 1]]) pred[order[k]] = order[k - 1];
   }
   std::vector<std::int32_t> at(first.begin(), first.end() - 1);  // node each robot stands on
-  std::vector<std::vector<Cell>> out(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    out[r].reserve(paths[r].size());
-    out[r].push_back(cells[at[r]]);
-  }
+  std::vector<std::int32_t> when(cells.size(), 0);               // the step each node is entered
   std::vector<std::uint8_t> moves(n, 0);
-  std::vector<std::int32_t> waiting, dropped;
+  std::vector<std::int32_t> alive, dropped;  // alive: robots with nodes left, ascending
+  for (std::size_t r = 0; r < n; ++r) {
+    if (at[r] + 1 < first[r + 1]) alive.push_back(static_cast<std::int32_t>(r));
+  }
   // Robots that may move only if robot x does, this step: head[x], then next[...] (-1 ends).
   std::vector<std::int32_t> head(n, -1), next(n, -1);
   const auto gone = [&](std::int32_t v) { return at[robot[v]] > v; };
   // Bounded: a valid plan replays in at most its own makespan.
-  for (std::size_t step = 0;; ++step) {
-    waiting.clear();
-    for (std::size_t r = 0; r < n; ++r) {
-      moves[r] = at[r] + 1 < first[r + 1];
-      if (moves[r]) waiting.push_back(static_cast<std::int32_t>(r));
-    }
-    if (waiting.empty()) break;
+  for (std::size_t step = 0; !alive.empty(); ++step) {
     if (step >= makespan) return false;
     // The largest set of robots that may move. A robot may not when its next cell's previous
     // visitor has yet to come, stays, or would swap with it; nor when that visitor may not.
     // Dropping runs along those dependencies once; a rotation keeps all its members.
     dropped.clear();
-    for (std::int32_t r : waiting) head[r] = -1;
-    for (std::int32_t r : waiting) {
+    for (std::int32_t r : alive) {
+      moves[r] = 1;
+      head[r] = -1;
+    }
+    for (std::int32_t r : alive) {
       const std::int32_t p = pred[at[r] + 1];
       if (p < 0 || gone(p)) continue;
       const std::int32_t q = robot[p];
@@ -102,17 +98,29 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
       }
     }
     bool any = false;
-    for (std::int32_t r : waiting) {
+    for (std::int32_t r : alive) {
       if (moves[r]) {
-        ++at[r];
+        when[++at[r]] = static_cast<std::int32_t>(step) + 1;
         any = true;
       }
     }
     if (!any) return false;
-    for (std::int32_t r : waiting) out[r].push_back(cells[at[r]]);
+    std::erase_if(alive, [&](std::int32_t r) {
+      if (at[r] + 1 < first[r + 1]) return false;
+      moves[r] = 0;  // done: no longer a robot others can follow this step
+      return true;
+    });
   }
-  for (auto& p : out) {
-    while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
+  // The paths from the entry steps: each node's cell until the next node is entered.
+  std::vector<std::vector<Cell>> out(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::int32_t last = first[r + 1] - 1;
+    if (last < first[r]) continue;  // an empty path stays empty
+    out[r].resize(static_cast<std::size_t>(when[last]) + 1);
+    for (std::int32_t v = first[r]; v <= last; ++v) {
+      const std::int32_t until = v == last ? when[last] + 1 : when[v + 1];
+      std::fill(out[r].begin() + when[v], out[r].begin() + until, cells[v]);
+    }
   }
   paths = std::move(out);
   return true;

@@ -18,8 +18,8 @@ Degree degree_of(const RoutingGraph& g, Cell c) {
   for (Move m : kMoves) {
     const Cell n = g.grid().step(c, m);
     if (n == kNoCell) continue;
-    const bool out = g.allows(c, n);
-    const bool in = g.allows(n, c);
+    const bool out = (g.moves(c) & m) != 0;
+    const bool in = (g.moves(n) & opposite(m)) != 0;
     d.out += out;
     d.in += in;
     d.linked += (out || in);
@@ -34,11 +34,6 @@ bool is_chain(const Degree& d) {
 }
 
 }  // namespace
-
-bool RoutingGraph::allows(Cell from, Cell to) const {
-  const std::uint8_t m = grid_.move_between(from, to);
-  return m != 0 && (moves_[from] & m) != 0;
-}
 
 RoutingGraph RoutingGraph::from_moves(const Grid& grid, std::vector<std::uint8_t> moves) {
   RoutingGraph g;

@@ -37,7 +37,14 @@ class RoutingGraph {
   std::uint8_t moves(Cell c) const { return moves_[c]; }
   const std::vector<std::uint8_t>& move_mask() const { return moves_; }
   // True when a robot on `from` may step to the 4-neighbour `to` (waiting is always allowed).
-  bool allows(Cell from, Cell to) const;
+  // Division-free: the mask holds only moves to cells inside the grid, so a cell offset names
+  // the move (rows first: on a grid one cell wide, +1 is a row).
+  bool allows(Cell from, Cell to) const {
+    const Cell d = to - from;
+    const int w = grid_.width();
+    const std::uint8_t m = d == w ? kSouth : d == -w ? kNorth : d == 1 ? kEast : d == -1 ? kWest : 0;
+    return (moves_[from] & m) != 0;
+  }
 
   bool is_junction(Cell c) const { return junction_index_[c] >= 0; }
   const std::vector<Cell>& junctions() const { return junctions_; }
