@@ -44,11 +44,15 @@ class CellSearch {
  private:
   const RoutingGraph* graph_;
   int width_;
-  std::vector<std::int32_t> cost_;
-  std::vector<std::int32_t> steps_;  // moves along the best path, for timed costs
-  std::vector<Cell> parent_;
-  std::vector<std::uint32_t> seen_;
-  std::vector<std::uint32_t> closed_;
+  // One record per cell: a search touches all of a cell's fields together (one cache line).
+  struct Node {
+    std::uint32_t seen = 0;    // cost, steps and parent are set in this search
+    std::uint32_t closed = 0;  // expanded in this search
+    std::int32_t cost = 0;
+    std::int32_t steps = 0;  // moves along the best path, for timed costs
+    Cell parent = kNoCell;
+  };
+  std::vector<Node> node_;
   std::uint32_t stamp_ = 0;
   BucketQueue open_;
   std::size_t expansions_ = 0;
