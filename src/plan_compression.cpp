@@ -12,6 +12,13 @@ namespace {
 void sequences(const std::vector<std::vector<Cell>>& paths, std::vector<Cell>& cells,
                std::vector<std::int64_t>& entered, std::vector<std::int32_t>& first) {
   first.assign(1, 0);
+  std::size_t visits = 0;
+  for (const auto& p : paths) {
+    for (std::size_t t = 0; t < p.size(); ++t) visits += t == 0 || p[t] != p[t - 1];
+  }
+  cells.reserve(visits);
+  entered.reserve(visits);
+  first.reserve(paths.size() + 1);
   for (const auto& p : paths) {
     for (std::size_t t = 0; t < p.size(); ++t) {
       if (t > 0 && p[t] == p[t - 1]) continue;
