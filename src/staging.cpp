@@ -2,6 +2,7 @@
 #include "tracs/staging.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "tracs/grid_connectivity.hpp"
 
@@ -36,6 +37,37 @@ bool rest_connected(const RoutingGraph& graph, const std::vector<Cell>& holding)
   return strong_components(rest, moves).count == regions;
 }
 
+// Middle cells of corridors exactly three cells wide between blocked cells (the cross aisles of
+// the larger presets): the outer lanes stay streets, and a middle cell is kept only when the
+// graph's lane changes let a robot both enter it from and leave it to an outer lane.
+std::vector<Cell> middle_lane_cells(const RoutingGraph& graph) {
+  const Grid& grid = graph.grid();
+  const auto free_at = [&](int x, int y) { return grid.is_free(Point{x, y}); };
+  std::vector<Cell> out;
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (!grid.is_free(c)) continue;
+    const Point p = grid.point(c);
+    // Three wide across x, and the corridor goes on above or below (not the side of a ring).
+    const auto row3 = [&](int y) { return free_at(p.x - 1, y) && free_at(p.x, y) && free_at(p.x + 1, y); };
+    const auto col3 = [&](int x) { return free_at(x, p.y - 1) && free_at(x, p.y) && free_at(x, p.y + 1); };
+    const bool across =
+        row3(p.y) && !free_at(p.x - 2, p.y) && !free_at(p.x + 2, p.y) && (row3(p.y - 1) || row3(p.y + 1));
+    const bool along =
+        col3(p.x) && !free_at(p.x, p.y - 2) && !free_at(p.x, p.y + 2) && (col3(p.x - 1) || col3(p.x + 1));
+    if (across == along) continue;  // neither, or a crossing of two such corridors
+    const std::array<Move, 2> sides =
+        across ? std::array<Move, 2>{kEast, kWest} : std::array<Move, 2>{kSouth, kNorth};
+    bool in = false, leave = false;
+    for (Move m : sides) {
+      const Cell d = grid.step(c, m);
+      leave |= (graph.moves(c) & m) != 0;
+      in |= d != kNoCell && (graph.moves(d) & opposite(m)) != 0;
+    }
+    if (in && leave) out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
@@ -53,15 +85,24 @@ std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
     }
     return cells;
   };
+  const std::vector<Cell> middle = middle_lane_cells(graph);
   // The connectivity check is the cost: try the offsets from the most cells down (ties in
-  // offset order) and keep the first whose other cells stay connected.
+  // offset order) and keep the first whose other cells stay connected, with the middle lanes
+  // if they keep it so, else without them.
   std::vector<std::pair<std::size_t, int>> offsets;
   for (int k = 0; k < period * period; ++k) offsets.emplace_back(lattice(k).size(), k);
   std::stable_sort(offsets.begin(), offsets.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [count, k] : offsets) {
-    if (count == 0) break;
     std::vector<Cell> cells = lattice(k);
+    if (!middle.empty()) {
+      std::vector<Cell> both = cells;
+      both.insert(both.end(), middle.begin(), middle.end());
+      std::sort(both.begin(), both.end());
+      both.erase(std::unique(both.begin(), both.end()), both.end());  // the lattice may hold some
+      if (rest_connected(graph, both)) return both;
+    }
+    if (count == 0) break;  // the offsets after it have no cells either
     if (rest_connected(graph, cells)) return cells;
   }
   return {};

@@ -2,6 +2,7 @@
 // Every plan goes through the validator and check_plan (conflicts, allowed moves).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "planner_test_util.hpp"
@@ -26,19 +27,11 @@ using testutil::expect_valid_plan;
 
 Grid small_warehouse() { return testutil::small_warehouse(6); }
 
-TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
-  const Grid grid = small_warehouse();
-  const BuiltGraph bg = build_routing_graph(grid);
-  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
-  ASSERT_GT(holding.size(), 20u);
-  std::vector<std::uint8_t> free(grid.size(), 0), moves = bg.graph.move_mask();
+// Without the holding cells, every other free cell stays strongly connected under the moves.
+void expect_rest_connected(const Grid& grid, const RoutingGraph& graph, const std::vector<Cell>& holding) {
+  std::vector<std::uint8_t> free(grid.size(), 0), moves = graph.move_mask();
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free[c] = grid.is_free(c);
   for (Cell h : holding) {
-    const Point p = grid.point(h);
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx)
-        EXPECT_TRUE(grid.is_free(Point{p.x + dx, p.y + dy})) << p.x << "," << p.y;
-    }
     free[h] = 0;
     moves[h] = 0;
   }
@@ -50,8 +43,59 @@ TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
   }
   const Grid rest(grid.width(), grid.height(), free);
   EXPECT_EQ(strong_components(rest, moves).count, 1);
+}
+
+TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
+  ASSERT_GT(holding.size(), 20u);
+  for (Cell h : holding) {
+    const Point p = grid.point(h);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx)
+        EXPECT_TRUE(grid.is_free(Point{p.x + dx, p.y + dy})) << p.x << "," << p.y;
+    }
+  }
+  expect_rest_connected(grid, bg.graph, holding);
   // No 3x3 open block at all: no holding cells.
   EXPECT_TRUE(holding_cells(testutil::Ring().graph, 3).empty());
+}
+
+TEST(Staging, MiddleLanesOfThreeWideCrossAislesHoldRobots) {
+  // No open areas; cross aisles three cells wide (as on the 207x457 and 307x927 presets). Every
+  // middle-lane cell beside the shelves holds a robot, also those on the lattice's street rows.
+  WarehouseLayout l;
+  l.block_rows = 6;
+  l.block_cols = 4;
+  l.shelf_length = 6;
+  l.cross_aisle_width = 3;
+  l.workstation_left = l.workstation_right = 0;
+  const Grid grid = generate_warehouse(l);
+  const BuiltGraph bg = build_routing_graph(grid);
+  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
+  ASSERT_TRUE(std::is_sorted(holding.begin(), holding.end()));
+  EXPECT_EQ(std::adjacent_find(holding.begin(), holding.end()), holding.end());  // no cell twice
+  std::size_t middle = 0;
+  for (int b = 0; b + 1 < l.block_cols; ++b) {
+    const int x = 1 + l.border + (b + 1) * l.shelf_length + b * l.cross_aisle_width + 1;
+    for (int r = 0; r < l.block_rows; ++r) {
+      for (int d = 0; d < l.shelf_depth; ++d) {
+        const Cell c = grid.cell({x, 1 + l.border + r * (l.shelf_depth + l.aisle_width) + d});
+        EXPECT_TRUE(std::binary_search(holding.begin(), holding.end(), c)) << cell_text(grid, c);
+        ++middle;
+      }
+    }
+  }
+  expect_rest_connected(grid, bg.graph, holding);
+  // A fleet of that many robots (above first_density) is staged through them, validly.
+  const Instance inst = random_instance(grid, middle, 3);
+  const PlanResult res = solve(bg, inst, PlanOptions{});
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid_plan(bg.graph, inst, res.solution);
+  EXPECT_TRUE(res.metrics.staging.used);
+  EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
+  EXPECT_GE(res.metrics.staging.holding_cells, middle);
 }
 
 TEST(Staging, ReversedGraphTurnsEveryMoveRound) {

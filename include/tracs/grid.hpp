@@ -54,7 +54,8 @@ class Grid {
   Cell cell(Point p) const { return p.y * width_ + p.x; }
   Point point(Cell c) const { return {c % width_, c / width_}; }
 
-  // The free neighbour of c in direction m, or kNoCell. Inline and division-free: every
+  // The free neighbour of cell c (of this grid) in direction m, or kNoCell. Inline and
+  // division-free: every
   // search calls it in its inner loop.
   Cell step(Cell c, Move m) const { return (open_[c] & m) ? c + delta_[m] : kNoCell; }
   // The move that takes a to its 4-neighbour b; 0 when they are not adjacent.

@@ -8,6 +8,7 @@
 // scheduler treats as a mutually exclusive resource.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -40,6 +41,7 @@ class RoutingGraph {
   // Division-free: the mask holds only moves to cells inside the grid, so a cell offset names
   // the move (rows first: on a grid one cell wide, +1 is a row).
   bool allows(Cell from, Cell to) const {
+    if (static_cast<std::size_t>(from) >= moves_.size()) return false;  // kNoCell, say
     const Cell d = to - from;
     const int w = grid_.width();
     const std::uint8_t m = d == w ? kSouth : d == -w ? kNorth : d == 1 ? kEast : d == -1 ? kWest : 0;
