@@ -65,12 +65,12 @@ TEST(Staging, HoldingCellsAreOpenAndLeaveTheRestStronglyConnected) {
 TEST(Staging, MiddleLanesOfThreeWideCrossAislesHoldRobots) {
   // No open areas; cross aisles three cells wide (as on the 207x457 and 307x927 presets). Every
   // middle-lane cell beside the shelves holds a robot, also those on the lattice's street rows.
-  WarehouseLayout l;
-  l.block_rows = 6;
-  l.block_cols = 4;
-  l.shelf_length = 6;
-  l.cross_aisle_width = 3;
-  l.workstation_left = l.workstation_right = 0;
+  const WarehouseLayout l{.shelf_length = 6,
+                          .cross_aisle_width = 3,
+                          .block_rows = 6,
+                          .block_cols = 4,
+                          .workstation_left = 0,
+                          .workstation_right = 0};
   const Grid grid = generate_warehouse(l);
   const BuiltGraph bg = build_routing_graph(grid);
   const std::vector<Cell> holding = holding_cells(bg.graph, 3);
