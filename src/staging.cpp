@@ -68,6 +68,20 @@ std::vector<Cell> middle_lane_cells(const RoutingGraph& graph) {
   return out;
 }
 
+// Per cell c: the directions m whose neighbour may move to c (every move turned round).
+std::vector<std::uint8_t> incoming_moves(const RoutingGraph& graph) {
+  const Grid& grid = graph.grid();
+  std::vector<std::uint8_t> moves(grid.size(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (!grid.is_free(c)) continue;
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d != kNoCell && (graph.moves(d) & opposite(m))) moves[c] |= m;
+    }
+  }
+  return moves;
+}
+
 }  // namespace
 
 std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
@@ -77,24 +91,25 @@ std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
     if (grid.is_free(c) && open_3x3(grid, grid.point(c))) open.push_back(c);
   }
-  const auto lattice = [&](int offset) {  // offset = ry * period + rx
-    std::vector<Cell> cells;
-    for (const Cell c : open) {
-      const Point p = grid.point(c);
-      if (p.x % period != offset % period && p.y % period != offset / period) cells.push_back(c);
+  // lattice[ry * period + rx]: the open cells off row ry and column rx of every `period`.
+  std::vector<std::vector<Cell>> lattice(static_cast<std::size_t>(period * period));
+  for (const Cell c : open) {
+    const Point p = grid.point(c);
+    for (int k = 0; k < period * period; ++k) {
+      if (p.x % period != k % period && p.y % period != k / period)
+        lattice[static_cast<std::size_t>(k)].push_back(c);
     }
-    return cells;
-  };
+  }
   const std::vector<Cell> middle = middle_lane_cells(graph);
   // The connectivity check is the cost: try the offsets from the most cells down (ties in
   // offset order) and keep the first whose other cells stay connected, with the middle lanes
   // if they keep it so, else without them.
-  std::vector<std::pair<std::size_t, int>> offsets;
-  for (int k = 0; k < period * period; ++k) offsets.emplace_back(lattice(k).size(), k);
+  std::vector<std::size_t> offsets(lattice.size());
+  for (std::size_t k = 0; k < offsets.size(); ++k) offsets[k] = k;
   std::stable_sort(offsets.begin(), offsets.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [count, k] : offsets) {
-    std::vector<Cell> cells = lattice(k);
+                   [&](std::size_t a, std::size_t b) { return lattice[a].size() > lattice[b].size(); });
+  for (const std::size_t k : offsets) {
+    std::vector<Cell>& cells = lattice[k];
     if (!middle.empty()) {
       std::vector<Cell> both = cells;
       both.insert(both.end(), middle.begin(), middle.end());
@@ -102,23 +117,14 @@ std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
       both.erase(std::unique(both.begin(), both.end()), both.end());  // the lattice may hold some
       if (rest_connected(graph, both)) return both;
     }
-    if (count == 0) break;  // the offsets after it have no cells either
-    if (rest_connected(graph, cells)) return cells;
+    if (cells.empty()) break;  // the offsets after it have no cells either
+    if (rest_connected(graph, cells)) return std::move(cells);
   }
   return {};
 }
 
 RoutingGraph reversed_graph(const RoutingGraph& graph) {
-  const Grid& grid = graph.grid();
-  std::vector<std::uint8_t> moves(grid.size(), 0);
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    if (!grid.is_free(c)) continue;
-    for (Move m : kMoves) {
-      const Cell d = grid.step(c, m);
-      if (d != kNoCell && grid.is_free(d) && (graph.moves(d) & opposite(m))) moves[c] |= m;
-    }
-  }
-  return RoutingGraph::from_moves(grid, std::move(moves));
+  return RoutingGraph::from_moves(graph.grid(), incoming_moves(graph));
 }
 
 namespace {
@@ -149,14 +155,7 @@ std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Ce
   // A cell the search reaches leads to the goal; the robot reaches it when it is in the start's
   // strongly connected component.
   const StrongComponents comp = strong_components(grid, moves);
-  // back[c]: the directions m whose neighbour d may move to c (the searches run against the moves).
-  std::vector<std::uint8_t> back(grid.size(), 0);
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    for (Move m : kMoves) {
-      const Cell d = grid.step(c, m);
-      if (d != kNoCell && grid.is_free(c) && (moves[d] & opposite(m))) back[c] |= m;
-    }
-  }
+  const std::vector<std::uint8_t> back = incoming_moves(graph);  // the searches run against the moves
   std::vector<std::uint32_t> seen(grid.size(), 0);
   std::vector<Cell> queue;
   for (std::size_t i = 0; i < inst.size(); ++i) {

@@ -55,8 +55,7 @@ class Grid {
   Point point(Cell c) const { return {c % width_, c / width_}; }
 
   // The free neighbour of cell c (of this grid) in direction m, or kNoCell. Inline and
-  // division-free: every
-  // search calls it in its inner loop.
+  // division-free: every search calls it in its inner loop.
   Cell step(Cell c, Move m) const { return (open_[c] & m) ? c + delta_[m] : kNoCell; }
   // The move that takes a to its 4-neighbour b; 0 when they are not adjacent.
   std::uint8_t move_between(Cell a, Cell b) const;
