@@ -10,7 +10,7 @@ namespace {
 // The cell sequences without waits (flat, robot r's from first[r] to first[r + 1]), and the
 // entry step of each.
 void sequences(const std::vector<std::vector<Cell>>& paths, std::vector<Cell>& cells,
-               std::vector<std::int64_t>& entered, std::vector<std::int32_t>& first) {
+               std::vector<std::int32_t>& entered, std::vector<std::int32_t>& first) {
   first.assign(1, 0);
   std::size_t visits = 0;
   for (const auto& p : paths) {
@@ -23,7 +23,7 @@ void sequences(const std::vector<std::vector<Cell>>& paths, std::vector<Cell>& c
     for (std::size_t t = 0; t < p.size(); ++t) {
       if (t > 0 && p[t] == p[t - 1]) continue;
       cells.push_back(p[t]);
-      entered.push_back(static_cast<std::int64_t>(t));
+      entered.push_back(static_cast<std::int32_t>(t));
     }
     first.push_back(static_cast<std::int32_t>(cells.size()));
   }
@@ -34,7 +34,7 @@ void sequences(const std::vector<std::vector<Cell>>& paths, std::vector<Cell>& c
 bool compress_plan(std::vector<std::vector<Cell>>& paths) {
   const std::size_t n = paths.size();
   std::vector<Cell> cells;  // node v = robot r's visit of cells[v]
-  std::vector<std::int64_t> entered;
+  std::vector<std::int32_t> entered;
   std::vector<std::int32_t> first;
   sequences(paths, cells, entered, first);
   std::vector<std::int32_t> robot(cells.size());
@@ -43,26 +43,30 @@ bool compress_plan(std::vector<std::vector<Cell>>& paths) {
   }
   std::size_t makespan = 0;
   for (const auto& p : paths) makespan = std::max(makespan, p.size());
-  // pred[v]: the visit of cells[v] just before v, or -1. Visits ordered by (cell, entry step):
-  // two stable counting sorts, by step and then by cell.
-  const auto sorted_by = [](const std::vector<std::int32_t>& in, std::size_t keys, auto key) {
-    std::vector<std::int32_t> count(keys + 1, 0), out(in.size());
-    for (std::int32_t v : in) ++count[static_cast<std::size_t>(key(v)) + 1];
-    for (std::size_t k = 1; k <= keys; ++k) count[k] += count[k - 1];
-    for (std::int32_t v : in) out[static_cast<std::size_t>(count[static_cast<std::size_t>(key(v))]++)] = v;
-    return out;
-  };
-  std::vector<std::int32_t> order(cells.size());
-  for (std::size_t v = 0; v < order.size(); ++v) order[v] = static_cast<std::int32_t>(v);
-  const Cell top = cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end());
-  order = sorted_by(order, makespan, [&](std::int32_t v) { return entered[v]; });
-  order = sorted_by(order, static_cast<std::size_t>(top) + 1, [&](std::int32_t v) { return cells[v]; });
+  // pred[v]: the visit of cells[v] just before v, or -1: the visits in order of entry step (a
+  // counting sort), each after the last one seen of its cell. Two visits of one cell never
+  // share an entry step in a valid plan. One sort and a per-cell array instead of two sorts:
+  // the arrays here are a few MB at N = 1000, and the replay below reuses `entered`.
   std::vector<std::int32_t> pred(cells.size(), -1);
-  for (std::size_t k = 1; k < order.size(); ++k) {
-    if (cells[order[k]] == cells[order[k - 1]]) pred[order[k]] = order[k - 1];
+  {
+    std::vector<std::int32_t> count(makespan + 1, 0), order(cells.size());
+    for (std::int32_t t : entered) ++count[static_cast<std::size_t>(t) + 1];
+    for (std::size_t k = 1; k <= makespan; ++k) count[k] += count[k - 1];
+    for (std::size_t v = 0; v < cells.size(); ++v) {
+      order[static_cast<std::size_t>(count[static_cast<std::size_t>(entered[v])]++)] =
+          static_cast<std::int32_t>(v);
+    }
+    const Cell top = cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end());
+    std::vector<std::int32_t> last(static_cast<std::size_t>(top) + 1, -1);
+    for (std::int32_t v : order) {
+      pred[v] = last[cells[v]];
+      last[cells[v]] = v;
+    }
   }
   std::vector<std::int32_t> at(first.begin(), first.end() - 1);  // node each robot stands on
-  std::vector<std::int32_t> when(cells.size(), 0);               // the step each node is entered
+  // The step each node is entered in the replay: a robot's first node at 0, as in the plan;
+  // every other one is written before it is read.
+  std::vector<std::int32_t> when = std::move(entered);
   std::vector<std::uint8_t> moves(n, 0);
   std::vector<std::int32_t> alive, dropped;  // alive: robots with nodes left, ascending
   for (std::size_t r = 0; r < n; ++r) {
