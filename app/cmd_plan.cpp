@@ -186,6 +186,10 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "bounded by memory instead of --search-nodes")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
+  cmd->add_option("--last-search-mb", args->options.last_search_memory_mb,
+                  "memory bound of that search, MB (the finishing searches keep about 512 MB)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+      ->capture_default_str();
   cmd->add_option(
          "--staging", args->staging,
          "stay: the attempt that plans starts -> holding cells in the open areas and goals -> holding "

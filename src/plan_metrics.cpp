@@ -149,6 +149,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
           {"last_search", o.last_search},
+          {"last_search_memory_mb", o.last_search_memory_mb},
           {"staging", o.stage},
           {"staging_period", o.staging.period},
           {"staging_search_unfinished", o.staging.search_unfinished},

@@ -108,10 +108,20 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
 
   // A step limit the caller sets holds for it too (the automatic one, set by hand).
   opt.max_steps = 64 * (12 + 11) + 1000;
-  opt.lacam.max_memory_mb = 32;  // it ends at the memory bound: keep that short
+  opt.last_search_memory_mb = 32;  // it ends at the memory bound: keep that short
   const PlanResult capped = solve(bg, inst, opt);
   EXPECT_NE(capped.status, PlanStatus::kSolved);
   EXPECT_TRUE(capped.metrics.last_search.used);
+
+  // Its memory bound is its own: 1 MB stops it short of a plan, however much the finishing
+  // searches may use.
+  opt.max_steps = 0;
+  opt.last_search_memory_mb = 1;
+  opt.lacam.max_memory_mb = 4096;
+  const PlanResult tiny = solve(bg, inst, opt);
+  EXPECT_NE(tiny.status, PlanStatus::kSolved);
+  EXPECT_TRUE(tiny.metrics.last_search.used);
+  EXPECT_LT(tiny.metrics.last_search.stats.nodes, res.metrics.last_search.stats.nodes);
 }
 
 TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {

@@ -68,6 +68,10 @@ struct PlanOptions {
   // the starts, bounded by the deadline and lacam.max_memory_mb instead of lacam.max_nodes.
   // Small puzzle-like instances need far more configurations than a finishing search keeps.
   bool last_search = true;
+  // Its memory bound, in place of lacam.max_memory_mb (which the finishing searches keep). Of
+  // the 50 stress seeds of 2,000 that 512 MB left unsolved, 1024 MB solves 149, 471 and 722
+  // within the 10 s limit (722: 3.6 s, 1.36M configurations, just past 512 MB).
+  std::size_t last_search_memory_mb = 1024;
   bool validate = true;  // run the independent validator on the result (not timed)
   // The lower bound and path quality of the metrics: a grid search per robot. Off: lower_bound
   // -1 and distances_complete false (staging's halves, whose bounds nobody reads).
