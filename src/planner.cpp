@@ -67,8 +67,8 @@ bool search_from_start(lacam::Store& store, const RoutingGraph& graph, const Ins
 // After every attempt ended unsolved: the search from the starts with the time that is left,
 // bounded by memory rather than by nodes (stress seed 154, 12x11, 14 robots: no attempt solves
 // it, this search does after 196,948 nodes, 0.41 s). On a large fleet the memory bound stops
-// it within seconds (warehouse-10-20-10-2-1, N=1000: about 41,000 nodes in 512 MB;
-// PlanOptions::last_search_memory_mb).
+// it within seconds (warehouse-10-20-10-2-1, N=1000: about 41,000 nodes per 512 MB of
+// PlanOptions::last_search_memory_mb, about 5 s).
 // Under the automatic step limit it runs without one: its first plans are long (10,344 steps
 // on that 12x11 map), and a plan is never longer than the configurations the memory bound
 // lets it keep. A step limit the caller set holds.

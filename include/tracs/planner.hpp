@@ -65,8 +65,9 @@ struct PlanOptions {
   ParkingOptions parking;  // the last attempt's settings ...
   int parking_tries = 6;   // ... and its runs, seeds parking.seed, +1, ... until one solves
   // When every attempt ends unsolved and time is left: the search on the whole problem from
-  // the starts, bounded by the deadline and lacam.max_memory_mb instead of lacam.max_nodes.
-  // Small puzzle-like instances need far more configurations than a finishing search keeps.
+  // the starts, bounded by the deadline and its own memory bound (below) instead of
+  // lacam.max_nodes. Small puzzle-like instances need far more configurations than a
+  // finishing search keeps.
   bool last_search = true;
   // Its memory bound, in place of lacam.max_memory_mb (which the finishing searches keep). Of
   // the 50 stress seeds of 2,000 that 512 MB left unsolved, 1024 MB solves 149, 471 and 722
