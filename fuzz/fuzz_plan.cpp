@@ -85,9 +85,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Keep each run short on these tiny maps: the configuration search's cost grows faster than
   // its node count (20,000 nodes on a full 4x4 ring took 5 s under the sanitizers).
   opt.lacam.max_nodes = 1000;
-  // The last search from the starts has no node bound, only memory and time: a small memory
-  // bound keeps it well inside the time limit, so that kTimeLimit still means a hang.
+  // The last search from the starts has no node bound, only its own memory bound and time: a
+  // small memory bound keeps it well inside the time limit, so that kTimeLimit still means a
+  // hang (with its default of 1024 MB an 8x5 input ran into the 5 s:
+  // corpus/plan/last-search-memory-8x5.bin).
   opt.lacam.max_memory_mb = 2;
+  opt.last_search_memory_mb = 2;
 
   const tracs::BuiltGraph built = tracs::build_routing_graph(grid);
   const tracs::PlanResult res = tracs::solve(built, inst, opt);
