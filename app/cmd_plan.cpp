@@ -208,6 +208,14 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_flag("--reorder", args->options.reorder,
+                "stay: replay the plan once more at the end, letting a robot that is ready pass a "
+                "cell ahead of one that has yet to come; kept when the flowtime drops (about -5% "
+                "on staged plans, for more planning time)");
+  cmd->add_option("--reorder-budget", args->options.reordering.check_budget,
+                  "nodes one acyclicity check of --reorder may visit before the switch is given up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
   cmd->callback([args, &run] { run = [args] { return run_plan(*args); }; });

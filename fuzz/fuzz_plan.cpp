@@ -76,6 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   opt.scheduler.detours = !(flags & 4);
   opt.scheduler.parking_order = !(flags & 8);
   opt.router.use_table = (flags & 16) != 0;
+  opt.reorder = (flags & 32) != 0;
   opt.rho = 0.1 + 0.9 * (in.next() / 255.0);
   opt.headway = in.next() % 4;
   opt.router.k = 1 + in.next() % 4;

@@ -31,6 +31,7 @@ add_library(tracs
   parking_stall.cpp
   pibt.cpp
   plan_compression.cpp
+  plan_reordering.cpp
   plan_metrics.cpp
   planner.cpp
   planner_staging.cpp

@@ -100,6 +100,15 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                       {"nodes", l.stats.nodes},
                       {"revisits", l.stats.revisits},
                       {"ms", l.ms}};
+  const ReorderReport& ro = m.reorder;
+  j["reorder"] = {{"used", ro.used},
+                  {"improved", ro.improved},
+                  {"switches", ro.switches},
+                  {"checks", ro.checks},
+                  {"flowtime_before", ro.flowtime_before},
+                  {"flowtime_after", ro.flowtime_after},
+                  {"cut_short", ro.cut_short},
+                  {"ms", ro.ms}};
   const StagingReport& st = m.staging;
   j["staging"] = {{"used", st.used},
                   {"status", std::string(to_string(st.status))},
@@ -154,6 +163,9 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging_period", o.staging.period},
           {"staging_search_unfinished", o.staging.search_unfinished},
           {"staging_first_density", o.staging.first_density},
+          {"reorder", o.reorder},
+          {"reorder_check_budget", o.reordering.check_budget},
+          {"reorder_retry_steps", o.reordering.retry_steps},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

@@ -368,6 +368,13 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.finish = std::move(best.finish);
   res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
+  if (options.reorder && options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
+    const Clock::time_point r0 = Clock::now();
+    res.metrics.reorder = reorder_plan(res.solution.paths, options.reordering, &stop);
+    res.metrics.reorder.used = true;
+    if (res.metrics.reorder.improved) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    res.metrics.reorder.ms = ms_since(r0);
+  }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
   }

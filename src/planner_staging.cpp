@@ -28,6 +28,7 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
   // 154-203 with, flowtime 190,921-198,002 against 197,713-206,158).
   half.avoid_goals = false;
   half.validate = false;  // the joined plan is validated as a whole
+  half.reorder = false;   // the joined plan is, at the end of the outer solve()
   half.distance_metrics = false;
   half.clock_start = clock_start;
   return solve(graph, Instance{from, holding}, half);

@@ -1,6 +1,9 @@
 // `tracs plan` end to end: summary line, output files accepted by `tracs validate`, exit codes.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "cli_run.hpp"
 
 namespace tracs {
@@ -24,6 +27,23 @@ TEST(CliPlan, StayWritesTextAndJsonThatValidate) {
     const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 60 --solution " + f);
     EXPECT_EQ(v.code, 0) << f << ": " << v.output;
   }
+}
+
+TEST(CliPlan, ReorderIsRecordedAndItsPlanValidates) {
+  test::TempDir dir("plan-reorder");
+  const std::string js = dir.path("p.json");
+  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 400 --reorder --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["params"]["reorder"].get<bool>());
+  EXPECT_TRUE(j["metrics"]["reorder"]["used"].get<bool>());
+  EXPECT_LE(j["metrics"]["reorder"]["flowtime_after"].get<long long>(),
+            j["metrics"]["reorder"]["flowtime_before"].get<long long>());
+  EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(),
+            j["metrics"]["reorder"]["flowtime_after"].get<long long>());
+  const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 400 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
 }
 
 TEST(CliPlan, VanishWritesJsonThatValidates) {

@@ -17,6 +17,7 @@
 #include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/parking_pibt.hpp"
+#include "tracs/plan_reordering.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/solution.hpp"
 #include "tracs/staging.hpp"
@@ -73,6 +74,12 @@ struct PlanOptions {
   // the 50 stress seeds of 2,000 that 512 MB left unsolved, 1024 MB solves 149, 471 and 722
   // within the 10 s limit (722: 3.6 s, 1.36M configurations, just past 512 MB).
   std::size_t last_search_memory_mb = 1024;
+  // stay: replay the plan once more at the end, letting a robot that is ready pass a cell ahead
+  // of one that has yet to come (plan_reordering.hpp); kept when the flowtime drops. Off by
+  // default: on warehouse-10-20-10-2-1, N = 1000, random-1 it takes flowtime from 190,412 to
+  // 180,526 (-5.2%) and adds about 60 ms to the 35-45 ms plan.
+  bool reorder = false;
+  ReorderOptions reordering;
   bool validate = true;  // run the independent validator on the result (not timed)
   // The lower bound and path quality of the metrics: a grid search per robot. Off: lower_bound
   // -1 and distances_complete false (staging's halves, whose bounds nobody reads).
@@ -95,7 +102,8 @@ struct PlanMetrics {
   double graph_ms = 0;           // routing-graph construction, reported beside it
   double routing_ms = 0;         // of planning_ms: hybrid routing (+ refinement) of the
                                  // direct routes, 0 when no scheduler run needed them
-  double scheduling_ms = 0;      // of planning_ms: the attempts (scheduler, staging, ...)
+  double scheduling_ms = 0;      // of planning_ms: the attempts (scheduler, staging, ...); the
+                                 // reordering pass is in planning_ms, its time in reorder.ms
   std::int64_t cell_visits = 0;  // cells entered, over all robots
   std::int64_t contention_events = 0;
   std::int64_t lower_bound = 0;   // sum of BFS distances start -> goal
@@ -108,6 +116,7 @@ struct PlanMetrics {
   StagingReport staging;     // staging through holding cells, when the attempts came to it
   ParkingReport parking;     // safe parking, when the attempts came to it
   FinishReport last_search;  // the search from the starts after every attempt (from_step 0)
+  ReorderReport reorder;     // the reordering pass at the end (PlanOptions::reorder)
   int attempts = 0;          // attempts made (stay retries with other settings)
   bool validated = false;    // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
