@@ -28,6 +28,7 @@ struct CommonArgs {
   int headway = tracs::PlanOptions{}.headway;
   int k = tracs::PlanOptions{}.router.k;
   int radius = tracs::PlanOptions{}.router.radius;
+  bool reorder = false;
 };
 
 // The command line as typed, for summary.md ("the exact command line that produced it").
@@ -81,6 +82,7 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
   cmd->add_option("--radius", a.radius, "TRACS local search radius")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--reorder", a.reorder, "TRACS: the stay reordering pass at the end (tracs plan --reorder)");
   time_limit = default_limit;
   cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
       ->check(finite_number())
@@ -100,6 +102,7 @@ CommonOptions common_options(const CommonArgs& a, double time_limit) {
   o.tracs.options.headway = a.headway;
   o.tracs.options.router.k = a.k;
   o.tracs.options.router.radius = a.radius;
+  o.tracs.options.reorder = a.reorder;
   o.command_line = own_command_line();
   if (!a.no_figures) o.draw = run_plot_script;
   if (!o.run_tracs && o.peers.empty()) {
