@@ -2,6 +2,7 @@
 // that switches.
 #include "tracs/plan_reordering.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "visit_replay.hpp"
@@ -152,6 +153,15 @@ ReorderReport reorder_plan(std::vector<std::vector<Cell>>& paths, const ReorderO
   if (!ended) return report;
   const std::int64_t after = flowtime(vs, when);
   if (after >= report.flowtime_before) return report;
+  // Switches may lengthen the plan (by a step or two): never past the step limit.
+  if (stop != nullptr && stop->max_steps() > 0) {
+    std::int64_t makespan = 0;
+    for (std::size_t r = 0; r + 1 < vs.first.size(); ++r) {
+      if (vs.first[r + 1] > vs.first[r])
+        makespan = std::max<std::int64_t>(makespan, when[vs.first[r + 1] - 1]);
+    }
+    if (makespan > stop->max_steps()) return report;
+  }
   report.flowtime_after = after;
   report.improved = true;
   paths = replay_detail::paths_from(vs, when);

@@ -65,6 +65,19 @@ TEST(PlanReordering, AReadyRobotPassesAheadOfOneStillComing) {
   expect_valid(m.grid, paths);
 }
 
+TEST(PlanReordering, KeepsNoPlanLongerThanTheStepLimit) {
+  const Overtake m;
+  const std::vector<std::vector<Cell>> plan = {
+      {m.a(0), m.a(1), m.a(2), m.a(3), m.a(4)},
+      {m.b(2), m.b(2), m.b(2), m.b(2), m.b(2), m.a(2), m.a(3), m.b(3)}};
+  std::vector<std::vector<Cell>> paths = plan;
+  const Termination limit(0, 3);  // no deadline; the reordered plan takes 4 steps
+  EXPECT_FALSE(reorder_plan(paths, {}, &limit).improved);
+  EXPECT_EQ(paths, plan);
+  const Termination enough(0, 4);
+  EXPECT_TRUE(reorder_plan(paths, {}, &enough).improved);
+}
+
 TEST(PlanReordering, NeverPutsARobotThatParksAheadOfOneThatMustPass) {
   const Overtake m;
   // Robot 1's goal is (2,0), on robot 0's way: robot 1 may only park there after robot 0 has

@@ -46,6 +46,7 @@ struct ReorderReport {
 // paths[i][t] as for compress_plan (a valid timed plan). Replaces them by the reordered plan
 // (trailing waits dropped) when its flowtime is lower and returns the report.
 // `stop` (may be null) is polled every step; once it is up the replay goes on without switches.
+// A result longer than its step limit (when it has one) is not kept.
 ReorderReport reorder_plan(std::vector<std::vector<Cell>>& paths, const ReorderOptions& options = {},
                            const Termination* stop = nullptr);
 
