@@ -42,6 +42,7 @@ TEST(Stress, CasesAreSeededAndWithinTheirRanges) {
     EXPECT_LE(c.options.headway, 3);
     EXPECT_GE(c.options.router.k, 1);
     EXPECT_LE(c.options.router.k, 6);
+    EXPECT_EQ(c.options.reorder, seed % 2 == 1);
   }
 }
 
