@@ -103,12 +103,19 @@ class SwitchableOrder {
   std::vector<std::int32_t> roots_;
 };
 
-std::int64_t flowtime(const Visits& vs, const std::vector<std::int32_t>& when) {
-  std::int64_t sum = 0;
+// The sum and the largest of the robots' last entry steps: flowtime and makespan.
+struct Finish {
+  std::int64_t flowtime = 0, makespan = 0;
+};
+Finish finish_of(const Visits& vs, const std::vector<std::int32_t>& when) {
+  Finish f;
   for (std::size_t r = 0; r + 1 < vs.first.size(); ++r) {
-    if (vs.first[r + 1] > vs.first[r]) sum += when[static_cast<std::size_t>(vs.first[r + 1] - 1)];
+    if (vs.first[r + 1] == vs.first[r]) continue;
+    const std::int64_t t = when[static_cast<std::size_t>(vs.first[r + 1] - 1)];
+    f.flowtime += t;
+    f.makespan = std::max(f.makespan, t);
   }
-  return sum;
+  return f;
 }
 
 }  // namespace
@@ -117,11 +124,10 @@ ReorderReport reorder_plan(std::vector<std::vector<Cell>>& paths, const ReorderO
                            const Termination* stop) {
   ReorderReport report;
   const Visits vs = replay_detail::visits_of(paths);
-  report.flowtime_before = report.flowtime_after = flowtime(vs, vs.entered);
+  report.flowtime_before = report.flowtime_after = finish_of(vs, vs.entered).flowtime;
   std::vector<std::int32_t> at, when;
   SwitchableOrder order(vs, replay_detail::plan_order(vs), at);
   std::vector<std::int32_t> retry_at(paths.size(), 0);
-  const auto gone = [&](std::int32_t v) { return at[vs.robot[v]] > v; };
   // Before each step: a robot whose next cell is free but waits for a visitor that has yet to
   // come goes first, past each such visitor in turn, while that keeps the order acyclic.
   constexpr int kMaxHops = 64;  // visitors one robot may pass at once
@@ -136,7 +142,7 @@ ReorderReport reorder_plan(std::vector<std::vector<Cell>>& paths, const ReorderO
       const std::int32_t w = at[r] + 1;
       for (int hops = 0; hops < kMaxHops; ++hops) {
         const std::int32_t p = order.pred(w);
-        if (p < 0 || gone(p) || at[vs.robot[p]] >= p) break;  // free, or its visitor is there
+        if (p < 0 || at[vs.robot[p]] >= p) break;  // free, or its visitor is there or gone
         const std::int32_t pp = order.pred(p);
         if (pp >= 0 && at[vs.robot[pp]] == pp) break;  // the cell is taken
         if (order.try_switch(p, w, options.check_budget, report) == 0) {
@@ -151,18 +157,11 @@ ReorderReport reorder_plan(std::vector<std::vector<Cell>>& paths, const ReorderO
                                                      vs, [&](std::int32_t v) { return order.pred(v); },
                                                      before, vs.cells.size() + 1, at, when);
   if (!ended) return report;
-  const std::int64_t after = flowtime(vs, when);
-  if (after >= report.flowtime_before) return report;
+  const Finish after = finish_of(vs, when);
+  if (after.flowtime >= report.flowtime_before) return report;
   // Switches may lengthen the plan (by a step or two): never past the step limit.
-  if (stop != nullptr && stop->max_steps() > 0) {
-    std::int64_t makespan = 0;
-    for (std::size_t r = 0; r + 1 < vs.first.size(); ++r) {
-      if (vs.first[r + 1] > vs.first[r])
-        makespan = std::max<std::int64_t>(makespan, when[vs.first[r + 1] - 1]);
-    }
-    if (makespan > stop->max_steps()) return report;
-  }
-  report.flowtime_after = after;
+  if (stop != nullptr && stop->max_steps() > 0 && after.makespan > stop->max_steps()) return report;
+  report.flowtime_after = after.flowtime;
   report.improved = true;
   paths = replay_detail::paths_from(vs, when);
   return report;

@@ -101,7 +101,7 @@ TEST(PlanReordering, LeavesAPlanThatCannotImproveAlone) {
   EXPECT_FALSE(report.improved);
   EXPECT_EQ(report.flowtime_before, 3);
   EXPECT_EQ(paths, plan);
-  // With no switches allowed it is compression, and this plan has no wait to drop.
+  // With a budget of 0 the pass is off: the plan is left as it is.
   EXPECT_FALSE(reorder_plan(paths, ReorderOptions{.check_budget = 0}).improved);
 }
 

@@ -25,7 +25,7 @@
 namespace tracs {
 
 struct ReorderOptions {
-  // Nodes one acyclicity check may visit before the switch is given up (0: no switches).
+  // Nodes one acyclicity check may visit before the switch is given up (0: the pass is off).
   std::size_t check_budget = 4096;
   // After a refused switch a robot tries again this many steps later: the dependencies that
   // refused it rarely change in fewer (warehouse-10-20-10-2-1, N = 1000, random-1 staged: 1
