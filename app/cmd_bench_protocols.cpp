@@ -29,6 +29,7 @@ struct CommonArgs {
   int k = tracs::PlanOptions{}.router.k;
   int radius = tracs::PlanOptions{}.router.radius;
   bool reorder = false;
+  double improve_s = 0;  // 0: no improvement phase
 };
 
 // The command line as typed, for summary.md ("the exact command line that produced it").
@@ -83,6 +84,11 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("--reorder", a.reorder, "TRACS: the stay reordering pass at the end (tracs plan --reorder)");
+  cmd->add_option(
+         "--improve", a.improve_s,
+         "TRACS: improve each stay plan for SEC seconds within the run's limit (tracs plan --improve)")
+      ->check(finite_number())
+      ->check(CLI::Range(1e-6, 1e9));
   time_limit = default_limit;
   cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
       ->check(finite_number())
@@ -103,6 +109,8 @@ CommonOptions common_options(const CommonArgs& a, double time_limit) {
   o.tracs.options.router.k = a.k;
   o.tracs.options.router.radius = a.radius;
   o.tracs.options.reorder = a.reorder;
+  o.tracs.options.improve = a.improve_s > 0;
+  if (o.tracs.options.improve) o.tracs.options.improvement.time_s = a.improve_s;
   o.command_line = own_command_line();
   if (!a.no_figures) o.draw = run_plot_script;
   if (!o.run_tracs && o.peers.empty()) {

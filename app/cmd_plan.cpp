@@ -89,7 +89,7 @@ int run_plan(PlanArgs& args) {
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
       "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
-      "parking={}\n",
+      "parking={} improve={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
@@ -97,6 +97,9 @@ int run_plan(PlanArgs& args) {
                       : std::string("unused"),
       m.staging.used ? std::string(to_string(m.staging.status)) : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
+                     : std::string("unused"),
+      m.improve.used ? fmt::format("{}->{}:{}_of_{}_kept", m.improve.flowtime_before,
+                                   m.improve.flowtime_after, m.improve.accepted, m.improve.iterations)
                      : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
@@ -216,9 +219,30 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "nodes one acyclicity check of --reorder may visit before the switch is given up")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
       ->capture_default_str();
+  auto* improve = cmd->add_option("--improve", args->options.improvement.time_s,
+                                  "stay: then improve the plan by large neighbourhood search for SEC seconds "
+                                  "(anytime, within --time-limit; every kept plan is valid)")
+                      ->check(finite_number())
+                      ->check(CLI::Range(1e-6, 1e9));
+  auto* improve_it =
+      cmd->add_option("--improve-iterations", args->options.improvement.iterations,
+                      "stay: improve for at most this many neighbourhoods (alone: no time bound "
+                      "but --time-limit, and the same plan for a seed)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
+  cmd->add_option("--improve-neighborhood", args->options.improvement.neighborhood,
+                  "robots replanned together in one step of --improve")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+      ->capture_default_str();
+  cmd->add_option("--improve-seed", args->options.improvement.seed, "seed of --improve's random choices")
+      ->check(unsigned_integer())
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
-  cmd->callback([args, &run] { run = [args] { return run_plan(*args); }; });
+  cmd->callback([args, &run, improve, improve_it] {
+    args->options.improve = improve->count() > 0 || improve_it->count() > 0;
+    if (improve->count() == 0) args->options.improvement.time_s = 0;  // iterations alone
+    run = [args] { return run_plan(*args); };
+  });
 }
 
 }  // namespace tracs::cli

@@ -77,6 +77,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   opt.scheduler.parking_order = !(flags & 8);
   opt.router.use_table = (flags & 16) != 0;
   opt.reorder = (flags & 32) != 0;
+  opt.improve = (flags & 64) != 0;
+  opt.improvement.time_s = 0;  // bounded by iterations: a fuzz run is deterministic
+  opt.improvement.iterations = 20;
   opt.rho = 0.1 + 0.9 * (in.next() / 255.0);
   opt.headway = in.next() % 4;
   opt.router.k = 1 + in.next() % 4;

@@ -23,6 +23,7 @@ add_library(tracs
   lanes.cpp
   local_access.cpp
   map_io.cpp
+  occupancy_table.cpp
   path_quality.cpp
   peak_memory.cpp
   parking_claims.cpp
@@ -31,6 +32,7 @@ add_library(tracs
   parking_stall.cpp
   pibt.cpp
   plan_compression.cpp
+  plan_improvement.cpp
   plan_reordering.cpp
   plan_metrics.cpp
   planner.cpp
@@ -44,6 +46,7 @@ add_library(tracs
   scheduler_resolve.cpp
   scheduler_watchdog.cpp
   solution.cpp
+  space_time_search.cpp
   staging.cpp
   solution_io.cpp
   solution_json_io.cpp

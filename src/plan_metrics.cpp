@@ -109,6 +109,17 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"flowtime_after", ro.flowtime_after},
                   {"cut_short", ro.cut_short},
                   {"ms", ro.ms}};
+  const ImproveReport& im = m.improve;
+  j["improve"] = {{"used", im.used},
+                  {"iterations", im.iterations},
+                  {"accepted", im.accepted},
+                  {"accepted_delayed", im.accepted_by[0]},
+                  {"accepted_area", im.accepted_by[1]},
+                  {"accepted_random", im.accepted_by[2]},
+                  {"flowtime_before", im.flowtime_before},
+                  {"flowtime_after", im.flowtime_after},
+                  {"cut_short", im.cut_short},
+                  {"ms", im.ms}};
   const StagingReport& st = m.staging;
   j["staging"] = {{"used", st.used},
                   {"status", std::string(to_string(st.status))},
@@ -166,6 +177,12 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"reorder", o.reorder},
           {"reorder_check_budget", o.reordering.check_budget},
           {"reorder_retry_steps", o.reordering.retry_steps},
+          {"improve", o.improve},
+          {"improve_s", o.improvement.time_s},
+          {"improve_iterations", o.improvement.iterations},
+          {"improve_neighborhood", o.improvement.neighborhood},
+          {"improve_max_expansions", o.improvement.max_expansions},
+          {"improve_seed", o.improvement.seed},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

@@ -375,6 +375,11 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     if (res.metrics.reorder.improved) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
     res.metrics.reorder.ms = ms_since(r0);
   }
+  if (options.improve && options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
+    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &stop);
+    res.metrics.improve.used = true;
+    if (res.metrics.improve.accepted > 0) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+  }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
   }

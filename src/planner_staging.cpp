@@ -29,6 +29,7 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
   half.avoid_goals = false;
   half.validate = false;  // the joined plan is validated as a whole
   half.reorder = false;   // the joined plan is, at the end of the outer solve()
+  half.improve = false;   // likewise
   half.distance_metrics = false;
   half.clock_start = clock_start;
   return solve(graph, Instance{from, holding}, half);

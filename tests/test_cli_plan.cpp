@@ -46,6 +46,29 @@ TEST(CliPlan, ReorderIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(v.code, 0) << v.output;
 }
 
+TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
+  test::TempDir dir("plan-improve");
+  const std::string js = dir.path("p.json");
+  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen +
+                               " -N 400 --improve-iterations 40 --improve-seed 3 --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("_of_40_kept"), std::string::npos) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["params"]["improve"].get<bool>());
+  EXPECT_EQ(j["params"]["improve_seed"].get<int>(), 3);
+  EXPECT_EQ(j["params"]["improve_s"].get<double>(), 0.0);  // iterations alone: no time bound
+  const auto& m = j["metrics"]["improve"];
+  EXPECT_TRUE(m["used"].get<bool>());
+  EXPECT_EQ(m["iterations"].get<int>(), 40);
+  EXPECT_LE(m["flowtime_after"].get<long long>(), m["flowtime_before"].get<long long>());
+  EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), m["flowtime_after"].get<long long>());
+  const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 400 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
+  // A time budget must be positive.
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 0").code, 2);
+}
+
 TEST(CliPlan, VanishWritesJsonThatValidates) {
   test::TempDir dir("plan-vanish");
   const std::string js = dir.path("p.json");

@@ -1,8 +1,8 @@
 // Randomized property test of the planner: small generated warehouses, both goal variants,
-// random rho, headway and k, every other run with the reordering pass. Every run must end
-// (bounded by the step and time limits), every solved plan must be valid and follow the
-// allowed moves, and an unsolved run must say why and still hand back a conflict-free prefix.
-// At least 90% of the runs must solve.
+// random rho, headway and k, every other run with the reordering pass and every third with
+// the improvement phase. Every run must end (bounded by the step and time limits), every
+// solved plan must be valid and follow the allowed moves, and an unsolved run must say why and
+// still hand back a conflict-free prefix. At least 90% of the runs must solve.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -44,6 +44,12 @@ TEST(SchedulerProperty, RandomWarehousesGiveValidPlans) {
     opt.router.k = 1 + static_cast<int>(rng.below(4));
     opt.time_limit_s = 10;
     opt.reorder = trial % 2 == 1;  // from the trial, not the stream: the same instances as before
+    if (trial % 3 == 2) {          // likewise: improvement, bounded by iterations (deterministic)
+      opt.improve = true;
+      opt.improvement.time_s = 0;
+      opt.improvement.iterations = 30;
+      opt.improvement.seed = static_cast<std::uint64_t>(trial);
+    }
     const PlanResult res = solve(bg, inst, opt);
     ++runs;
     const bool ok = res.status == PlanStatus::kSolved;
@@ -51,7 +57,7 @@ TEST(SchedulerProperty, RandomWarehousesGiveValidPlans) {
     SCOPED_TRACE(::testing::Message()
                  << "trial " << trial << " " << grid.width() << "x" << grid.height() << " n=" << n << " "
                  << to_string(opt.variant) << " rho=" << opt.rho << " headway=" << opt.headway
-                 << " k=" << opt.router.k << " reorder=" << opt.reorder);
+                 << " k=" << opt.router.k << " reorder=" << opt.reorder << " improve=" << opt.improve);
     const auto errors = testutil::check_plan(bg.graph, inst, res.solution, ok);
     EXPECT_TRUE(errors.empty()) << errors.front();
     if (ok) {

@@ -17,6 +17,7 @@
 #include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/parking_pibt.hpp"
+#include "tracs/plan_improvement.hpp"
 #include "tracs/plan_reordering.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/solution.hpp"
@@ -80,6 +81,13 @@ struct PlanOptions {
   // 180,526 (-5.2%) and adds about 60 ms to the 35-45 ms plan.
   bool reorder = false;
   ReorderOptions reordering;
+  // stay: then improve the solved plan by large neighbourhood search (plan_improvement.hpp) for
+  // improvement.time_s seconds and/or improvement.iterations neighbourhoods, within the time
+  // limit; every plan it keeps is valid. Off by default: it is an anytime phase that trades
+  // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.37x the lower
+  // bound after 45 ms, about 1.5x after 6-8 s of improvement).
+  bool improve = false;
+  ImproveOptions improvement;
   bool validate = true;  // run the independent validator on the result (not timed)
   // The lower bound and path quality of the metrics: a grid search per robot. Off: lower_bound
   // -1 and distances_complete false (staging's halves, whose bounds nobody reads).
@@ -117,6 +125,7 @@ struct PlanMetrics {
   ParkingReport parking;     // safe parking, when the attempts came to it
   FinishReport last_search;  // the search from the starts after every attempt (from_step 0)
   ReorderReport reorder;     // the reordering pass at the end (PlanOptions::reorder)
+  ImproveReport improve;     // the improvement phase after it (PlanOptions::improve)
   int attempts = 0;          // attempts made (stay retries with other settings)
   bool validated = false;    // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path

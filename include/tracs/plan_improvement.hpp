@@ -1,0 +1,52 @@
+// Anytime plan improvement by large neighbourhood search: Li, Chen, Harabor, Stuckey and Koenig,
+// "Anytime Multi-Agent Path Finding via Large Neighborhood Search" (IJCAI 2021, MAPF-LNS).
+//
+// Starting from a valid `stay` plan, each iteration takes a few robots out (a neighbourhood),
+// replans them one after another in a random order by space-time A* among everyone else's
+// fixed paths, and keeps the new paths only when their sum of finish steps is lower. Every
+// intermediate plan is valid, so the search can stop at any time. Neighbourhoods come from
+// three rules chosen adaptively by how much they have gained: the most delayed robot with the
+// robots in its way (its goal crossed late, its shortest route occupied), robots passing one
+// area of the map, and robots at random. Moves follow the routing graph's allowed moves.
+//
+// Deterministic for a seed when bounded by iterations rather than time.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tracs/instance.hpp"
+#include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
+
+namespace tracs {
+
+struct ImproveOptions {
+  double time_s = 5.0;           // wall time for the search (<= 0: no bound but `iterations`)
+  std::size_t iterations = 0;    // neighbourhoods tried before stopping (0: until the time)
+  std::size_t neighborhood = 8;  // robots replanned together
+  // One robot's search gives up after expanding this many states (warehouse-10-20-10-2-1, N = 1000,
+  // random-1, 6 s: 1.52x the lower bound with 5,000, 1.59x with 10,000, 1.86x with 20,000).
+  std::size_t max_expansions = 5000;
+  std::uint64_t seed = 0;
+};
+
+struct ImproveReport {
+  bool used = false;  // the planner ran it (PlanOptions::improve)
+  std::size_t iterations = 0, accepted = 0;
+  std::array<std::size_t, 3> accepted_by{};  // by rule: delayed robot, area, random
+  std::int64_t flowtime_before = 0, flowtime_after = 0;
+  bool cut_short = false;  // the deadline (not the budget) ended it
+  double ms = 0;
+};
+
+// paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Improves it in
+// place (each path then ends at the robot's finish step) until the budget, the iteration bound
+// or `stop` (may be null). No finish step passes the step limit of `stop`.
+ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
+                           std::vector<std::vector<Cell>>& paths, const ImproveOptions& options = {},
+                           const Termination* stop = nullptr);
+
+}  // namespace tracs

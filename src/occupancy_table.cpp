@@ -1,0 +1,61 @@
+// The occupancy table of plan improvement (occupancy_table.hpp).
+#include "occupancy_table.hpp"
+
+#include <algorithm>
+
+namespace tracs::improve_detail {
+
+template <class F>
+void OccupancyTable::for_each_stay(const DensePath& path, F f) {
+  const auto n = static_cast<std::int32_t>(path.size());
+  for (std::int32_t t = 0; t < n;) {
+    std::int32_t u = t;
+    while (u + 1 < n && path[static_cast<std::size_t>(u) + 1] == path[static_cast<std::size_t>(t)]) ++u;
+    f(path[static_cast<std::size_t>(t)], t, u + 1 == n ? kForever : u);
+    t = u + 1;
+  }
+}
+
+void OccupancyTable::add(std::int32_t robot, const DensePath& path) {
+  for_each_stay(path, [&](std::int32_t v, std::int32_t first, std::int32_t last) {
+    auto& s = at_[static_cast<std::size_t>(v)];
+    const auto pos = std::upper_bound(s.begin(), s.end(), first,
+                                      [](std::int32_t t, const Stay& x) { return t < x.first; });
+    s.insert(pos, Stay{first, last, robot});
+  });
+}
+
+void OccupancyTable::remove(std::int32_t robot, const DensePath& path) {
+  for_each_stay(path, [&](std::int32_t v, std::int32_t first, std::int32_t) {
+    auto& s = at_[static_cast<std::size_t>(v)];
+    auto it = std::lower_bound(s.begin(), s.end(), first,
+                               [](const Stay& x, std::int32_t t) { return x.first < t; });
+    while (it != s.end() && it->first == first && it->robot != robot) ++it;
+    if (it != s.end() && it->robot == robot) s.erase(it);
+  });
+}
+
+std::int32_t OccupancyTable::occupant(std::int32_t v, std::int32_t t) const {
+  const auto& s = at_[static_cast<std::size_t>(v)];
+  auto it =
+      std::upper_bound(s.begin(), s.end(), t, [](std::int32_t x, const Stay& y) { return x < y.first; });
+  if (it == s.begin()) return -1;
+  --it;
+  return it->last >= t ? it->robot : -1;
+}
+
+bool OccupancyTable::fits(const DensePath& path) const {
+  const auto n = static_cast<std::int32_t>(path.size());
+  if (n == 0 || free_from(path.back()) > n - 1) return false;
+  for (std::int32_t t = 0; t < n; ++t) {
+    const std::int32_t v = path[static_cast<std::size_t>(t)];
+    if (occupant(v, t) >= 0) return false;
+    if (t > 0 && path[static_cast<std::size_t>(t) - 1] != v) {
+      const std::int32_t o = occupant(v, t - 1);  // a swap: o goes the other way
+      if (o >= 0 && occupant(path[static_cast<std::size_t>(t) - 1], t) == o) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace tracs::improve_detail

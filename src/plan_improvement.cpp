@@ -1,0 +1,330 @@
+// Plan improvement by large neighbourhood search (plan_improvement.hpp).
+#include "tracs/plan_improvement.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <optional>
+
+#include "occupancy_table.hpp"
+#include "space_time_search.hpp"
+#include "tracs/goal_distances.hpp"
+#include "tracs/rng.hpp"
+
+namespace tracs {
+namespace {
+
+using improve_detail::DensePath;
+using improve_detail::kForever;
+using improve_detail::OccupancyTable;
+using improve_detail::SearchLimits;
+using improve_detail::SpaceTimeSearch;
+using Clock = std::chrono::steady_clock;
+
+enum Rule : std::size_t { kDelayed = 0, kArea = 1, kRandom = 2 };
+
+// Each robot's distances to its goal, kept while they fit in a memory bound and recomputed
+// into a scratch table once they do not (a 10k fleet on a 143k-cell map would need 5.7 GB).
+class DistanceCache {
+ public:
+  DistanceCache(const MoveTable& moves, std::vector<std::int32_t> goals)
+      : moves_(&moves), goals_(std::move(goals)), tables_(goals_.size()) {}
+  std::span<const std::uint32_t> get(std::size_t i) {
+    if (!tables_[i].empty()) return tables_[i];
+    const std::size_t bytes = static_cast<std::size_t>(moves_->size()) * sizeof(std::uint32_t);
+    std::vector<std::uint32_t>& t = held_ + bytes <= kBudgetBytes ? tables_[i] : scratch_;
+    if (&t == &tables_[i]) held_ += bytes;
+    fill(goals_[i], t);
+    return t;
+  }
+
+ private:
+  static constexpr std::size_t kBudgetBytes = std::size_t{256} << 20;
+  void fill(std::int32_t goal, std::vector<std::uint32_t>& d) {
+    d.assign(static_cast<std::size_t>(moves_->size()), GoalDistances::kUnreachable);
+    queue_.clear();
+    queue_.push_back(goal);
+    d[static_cast<std::size_t>(goal)] = 0;
+    for (std::size_t h = 0; h < queue_.size(); ++h) {
+      const std::int32_t u = queue_[h];
+      for (std::int32_t p : moves_->in(u)) {
+        if (d[static_cast<std::size_t>(p)] != GoalDistances::kUnreachable) continue;
+        d[static_cast<std::size_t>(p)] = d[static_cast<std::size_t>(u)] + 1;
+        queue_.push_back(p);
+      }
+    }
+  }
+  const MoveTable* moves_;
+  std::vector<std::int32_t> goals_;
+  std::vector<std::vector<std::uint32_t>> tables_;
+  std::vector<std::uint32_t> scratch_;
+  std::vector<std::int32_t> queue_;
+  std::size_t held_ = 0;
+};
+
+class Lns {
+ public:
+  Lns(const MoveTable& moves, const Instance& inst, const ImproveOptions& options, std::int32_t horizon)
+      : moves_(moves),
+        options_(options),
+        horizon_(horizon),
+        rng_(options.seed),
+        occ_(moves.size()),
+        search_(moves),
+        dist_(moves, dense_goals(moves, inst)) {}
+
+  // Takes the plan in; false when it is not a solved plan on the graph's cells or the deadline
+  // passed while the distances were computed.
+  bool load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
+    const std::size_t n = inst.size();
+    paths_.resize(n);
+    lb_.resize(n);
+    tabu_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
+      DensePath& p = paths_[i];
+      for (Cell c : paths[i]) {
+        if (c < 0 || moves_.id(c) < 0) return false;
+        p.push_back(moves_.id(c));
+      }
+      if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
+      while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
+      lb_[i] = static_cast<std::int32_t>(dist_.get(i)[static_cast<std::size_t>(p.front())]);
+    }
+    for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
+    return true;
+  }
+
+  std::int64_t flowtime() const {
+    std::int64_t s = 0;
+    for (const auto& p : paths_) s += static_cast<std::int64_t>(p.size()) - 1;
+    return s;
+  }
+
+  // One neighbourhood, replanned; true when it was kept.
+  bool iterate(ImproveReport& report) {
+    const Rule rule = pick_rule();
+    std::vector<std::int32_t> group = neighbourhood(rule);
+    if (group.size() < 2) group = random_group();
+    const std::int64_t gain = replan(group);
+    weights_[rule] = (1 - kReaction) * weights_[rule] +
+                     kReaction * static_cast<double>(gain) / static_cast<double>(group.size());
+    if (gain > 0) ++report.accepted_by[rule];
+    return gain > 0;
+  }
+
+  std::vector<std::vector<Cell>> paths() const {
+    std::vector<std::vector<Cell>> out(paths_.size());
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
+    }
+    return out;
+  }
+
+ private:
+  static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
+
+  static std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
+    std::vector<std::int32_t> g;
+    for (Cell c : inst.goals) g.push_back(moves.id(c));
+    return g;
+  }
+  std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
+
+  Rule pick_rule() {
+    const double total = weights_[0] + weights_[1] + weights_[2];
+    double x = rng_.uniform() * total;
+    for (std::size_t r = 0; r < 2; ++r) {
+      if (x < weights_[r]) return static_cast<Rule>(r);
+      x -= weights_[r];
+    }
+    return kRandom;
+  }
+
+  std::vector<std::int32_t> neighbourhood(Rule rule) {
+    if (rule == kDelayed) return delayed_group();
+    if (rule == kArea) return area_group();
+    return random_group();
+  }
+
+  // Adds r to the group unless it is there or the group is full.
+  bool add(std::vector<std::int32_t>& group, std::int32_t r) const {
+    if (group.size() >= options_.neighborhood) return false;
+    if (std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
+    return true;
+  }
+
+  // The most delayed robot not tried lately, the robots that cross its goal last, then those
+  // standing on its shortest route when it would pass.
+  std::vector<std::int32_t> delayed_group() {
+    std::int32_t a = -1;
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(paths_.size()); ++i) {
+      if (tabu_[i] || finish(i) <= lb_[i]) continue;
+      if (a < 0 || finish(i) - lb_[i] > finish(a) - lb_[a]) a = i;
+    }
+    if (a < 0) {  // every robot tried (or none delayed): start over
+      std::fill(tabu_.begin(), tabu_.end(), 0);
+      return {};
+    }
+    tabu_[a] = 1;
+    std::vector<std::int32_t> group{a};
+    const DensePath& pa = paths_[a];
+    std::vector<OccupancyTable::Stay> crossing;
+    for (const auto& s : occ_.stays(pa.back())) {
+      if (s.robot != a && s.last >= lb_[a]) crossing.push_back(s);
+    }
+    std::sort(crossing.begin(), crossing.end(), [](const auto& x, const auto& y) { return x.last > y.last; });
+    for (const auto& s : crossing) {
+      if (group.size() * 2 > options_.neighborhood) break;
+      add(group, s.robot);
+    }
+    const auto dist = dist_.get(static_cast<std::size_t>(a));
+    std::int32_t v = pa.front();
+    for (std::int32_t t = 0; group.size() < options_.neighborhood; ++t) {
+      const std::int32_t o = occ_.occupant(v, t);
+      if (o >= 0 && o != a) add(group, o);
+      if (dist[static_cast<std::size_t>(v)] == 0) break;
+      std::int32_t next = -1, ties = 0;
+      for (std::int32_t w : moves_.out(v)) {  // a shortest next cell, ties at random
+        if (dist[static_cast<std::size_t>(w)] + 1 != dist[static_cast<std::size_t>(v)]) continue;
+        if (rng_.below(static_cast<std::uint64_t>(++ties)) == 0) next = w;
+      }
+      v = next;
+    }
+    for (const auto& s : crossing) add(group, s.robot);
+    return group;
+  }
+
+  // Robots near one place and time: a random robot's cell at a random step, and the cells
+  // around it (breadth first), taking whoever stands there within a few steps of that time.
+  std::vector<std::int32_t> area_group() {
+    const auto r = static_cast<std::int32_t>(rng_.below(paths_.size()));
+    const DensePath& p = paths_[r];
+    const auto t0 = static_cast<std::int32_t>(rng_.below(p.size()));
+    constexpr std::int32_t kWindow = 8;
+    std::vector<std::int32_t> group{r}, cells{p[static_cast<std::size_t>(t0)]};
+    std::vector<std::uint8_t>& mark = mark_;
+    mark.assign(static_cast<std::size_t>(moves_.size()), 0);
+    mark[static_cast<std::size_t>(cells[0])] = 1;
+    for (std::size_t h = 0; h < cells.size() && h < 256 && group.size() < options_.neighborhood; ++h) {
+      for (const auto& s : occ_.stays(cells[h])) {
+        if (s.first <= t0 + kWindow && s.last >= t0 - kWindow) add(group, s.robot);
+      }
+      for (auto span : {moves_.out(cells[h]), moves_.in(cells[h])}) {
+        for (std::int32_t w : span) {
+          if (!mark[static_cast<std::size_t>(w)]) {
+            mark[static_cast<std::size_t>(w)] = 1;
+            cells.push_back(w);
+          }
+        }
+      }
+    }
+    return group;
+  }
+
+  std::vector<std::int32_t> random_group() {
+    std::vector<std::int32_t> group;
+    const std::size_t n = paths_.size();
+    for (std::size_t tries = 0; group.size() < std::min(n, options_.neighborhood) && tries < 8 * n + 64;
+         ++tries) {
+      add(group, static_cast<std::int32_t>(rng_.below(n)));
+    }
+    return group;
+  }
+
+  // Replans the group in a random order; keeps the new paths when their sum is lower and
+  // returns the gain (0 when the old paths stay). A robot whose search fails keeps its old
+  // path when that still fits among the new ones, so one hard robot does not waste the rest.
+  std::int64_t replan(std::vector<std::int32_t>& group) {
+    std::int64_t old_sum = 0, lb_left = 0;
+    for (std::int32_t r : group) {
+      old_sum += finish(r);
+      lb_left += lb_[r];
+      occ_.remove(r, paths_[r]);
+    }
+    rng_.shuffle(group);
+    fresh_.assign(group.size(), {});
+    std::int64_t new_sum = 0;
+    std::size_t done = 0;
+    for (; done < group.size(); ++done) {
+      const std::int32_t r = group[done];
+      lb_left -= lb_[r];
+      // The sum must end below old_sum, and every robot after this one needs its bound.
+      const std::int64_t room = old_sum - 1 - new_sum - lb_left;
+      const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
+      bool found = false;
+      if (horizon >= lb_[r]) {
+        const SearchLimits limits{horizon, options_.max_expansions};
+        found = search_.plan(occ_, dist_.get(static_cast<std::size_t>(r)), paths_[r].front(),
+                             paths_[r].back(), limits, fresh_[done]);
+      }
+      if (!found && occ_.fits(paths_[r])) {
+        fresh_[done] = paths_[r];
+        found = true;
+      }
+      if (!found) break;
+      occ_.add(r, fresh_[done]);
+      new_sum += static_cast<std::int64_t>(fresh_[done].size()) - 1;
+    }
+    const bool keep = done == group.size() && new_sum < old_sum;
+    for (std::size_t k = 0; k < done; ++k) occ_.remove(group[k], fresh_[k]);
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      if (keep) paths_[group[k]] = std::move(fresh_[k]);
+      occ_.add(group[k], paths_[group[k]]);
+    }
+    return keep ? old_sum - new_sum : 0;
+  }
+
+  const MoveTable& moves_;
+  const ImproveOptions& options_;
+  std::int32_t horizon_;
+  Rng rng_;
+  OccupancyTable occ_;
+  SpaceTimeSearch search_;
+  DistanceCache dist_;
+  std::vector<DensePath> paths_, fresh_;
+  std::vector<std::int32_t> lb_;
+  std::vector<std::uint8_t> tabu_, mark_;
+  std::array<double, 3> weights_{1, 1, 1};
+};
+
+}  // namespace
+
+ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
+                           std::vector<std::vector<Cell>>& paths, const ImproveOptions& options,
+                           const Termination* stop) {
+  const Clock::time_point t0 = Clock::now();
+  ImproveReport report;
+  const MoveTable moves(graph);
+  std::int32_t horizon = kForever - 1;
+  if (stop != nullptr && stop->max_steps() > 0) {
+    horizon = static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), horizon));
+  }
+  Lns lns(moves, inst, options, horizon);
+  if (!lns.load(paths, inst, stop)) {
+    report.cut_short = stop != nullptr && stop->time_up();
+    report.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return report;
+  }
+  report.flowtime_before = report.flowtime_after = lns.flowtime();
+  const std::optional<Clock::time_point> budget =
+      options.time_s > 0 ? std::optional(t0 + std::chrono::duration_cast<Clock::duration>(
+                                                  std::chrono::duration<double>(options.time_s)))
+                         : std::nullopt;
+  while (budget || options.iterations > 0) {
+    if (options.iterations > 0 && report.iterations >= options.iterations) break;
+    if (stop != nullptr && stop->time_up()) {
+      report.cut_short = true;
+      break;
+    }
+    if (budget && Clock::now() >= *budget) break;
+    ++report.iterations;
+    if (lns.iterate(report)) ++report.accepted;
+  }
+  report.flowtime_after = lns.flowtime();
+  if (report.accepted > 0) paths = lns.paths();
+  report.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace tracs

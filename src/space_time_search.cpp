@@ -1,0 +1,145 @@
+// Safe-interval path planning for one robot (space_time_search.hpp).
+#include "space_time_search.hpp"
+
+#include <algorithm>
+
+namespace tracs::improve_detail {
+namespace {
+
+std::uint64_t mix(std::uint64_t k) {
+  k ^= k >> 33;
+  k *= 0xff51afd7ed558ccdULL;
+  k ^= k >> 33;
+  return k;
+}
+
+using Stays = std::vector<OccupancyTable::Stay>;
+constexpr std::size_t kIntervalsPerMove = 4;
+
+// Safe interval k of a cell lies between its stays k - 1 and k.
+std::int32_t interval_begin(const Stays& s, std::size_t k) {
+  if (k == 0) return 0;
+  return s[k - 1].last == kForever ? kForever : s[k - 1].last + 1;
+}
+std::int32_t interval_end(const Stays& s, std::size_t k) { return k == s.size() ? kForever : s[k].first - 1; }
+
+}  // namespace
+
+std::int32_t& SpaceTimeSearch::best(std::int32_t v, std::int32_t interval) {
+  if (used_.size() * 2 >= keys_.size()) {  // grow, rehashing what is recorded
+    std::vector<std::pair<std::uint64_t, std::int32_t>> kept;
+    kept.reserve(used_.size());
+    for (std::size_t s : used_) kept.emplace_back(keys_[s], values_[s]);
+    keys_.assign(std::max<std::size_t>(1024, keys_.size() * 2), 0);
+    values_.assign(keys_.size(), kForever);
+    used_.clear();
+    const std::size_t mask = keys_.size() - 1;
+    for (const auto& [k, val] : kept) {
+      std::size_t s = mix(k) & mask;
+      while (keys_[s] != 0) s = (s + 1) & mask;
+      keys_[s] = k;
+      values_[s] = val;
+      used_.push_back(s);
+    }
+  }
+  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(interval)) << 32 |
+                             static_cast<std::uint32_t>(v)) +
+                            1;
+  const std::size_t mask = keys_.size() - 1;
+  std::size_t s = mix(key) & mask;
+  while (keys_[s] != 0 && keys_[s] != key) s = (s + 1) & mask;
+  if (keys_[s] == 0) {
+    keys_[s] = key;
+    values_[s] = kForever;
+    used_.push_back(s);
+  }
+  return values_[s];
+}
+
+void SpaceTimeSearch::clear_best() {
+  for (std::size_t s : used_) keys_[s] = 0;
+  used_.clear();
+}
+
+bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,
+                           std::int32_t goal, const SearchLimits& limits, DensePath& out) {
+  nodes_.clear();
+  open_.clear();
+  clear_best();
+  expanded_ = 0;
+  const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
+  if (dist[static_cast<std::size_t>(start)] == GoalDistances::kUnreachable || ready > limits.horizon)
+    return false;
+  if (occ.occupant(start, 0) >= 0) return false;
+  // f: the earliest step the goal can be reached and kept from (v at t); consistent, as every
+  // move takes a step and gets at most one cell closer.
+  const auto f_of = [&](std::int32_t v, std::int32_t t) {
+    return std::max(t + static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), ready);
+  };
+  const auto later = [](const Open& a, const Open& b) { return a.f != b.f ? a.f > b.f : a.t < b.t; };
+  const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
+    std::int32_t& b = best(v, k);
+    if (b <= t) return;
+    b = t;
+    nodes_.push_back({v, k, t, parent});
+    open_.push_back({f_of(v, t), t, static_cast<std::int32_t>(nodes_.size() - 1)});
+    std::push_heap(open_.begin(), open_.end(), later);
+  };
+  {
+    const Stays& s0 = occ.stays(start);
+    const auto k0 =
+        std::upper_bound(s0.begin(), s0.end(), 0, [](std::int32_t t, const auto& x) { return t < x.first; });
+    push(start, static_cast<std::int32_t>(k0 - s0.begin()), 0, -1);
+  }
+  while (!open_.empty() && expanded_ < limits.max_expansions) {
+    std::pop_heap(open_.begin(), open_.end(), later);
+    const Open top = open_.back();
+    open_.pop_back();
+    const Node n = nodes_[static_cast<std::size_t>(top.node)];
+    if (best(n.v, n.interval) < n.t) continue;  // reached earlier since
+    const Stays& here = occ.stays(n.v);
+    const std::int32_t leave_by = interval_end(here, static_cast<std::size_t>(n.interval));  // last step on v
+    if (n.v == goal && leave_by == kForever) {
+      out.assign(static_cast<std::size_t>(n.t) + 1, goal);
+      // Backwards: each node's cell from its arrival until the step before the next node's.
+      for (std::int32_t i = n.parent, until = n.t - 1; i >= 0;
+           i = nodes_[static_cast<std::size_t>(i)].parent) {
+        const Node& x = nodes_[static_cast<std::size_t>(i)];
+        std::fill(out.begin() + x.t, out.begin() + until + 1, x.v);
+        until = x.t - 1;
+      }
+      return true;
+    }
+    ++expanded_;
+    for (std::int32_t w : moves_->out(n.v)) {
+      if (dist[static_cast<std::size_t>(w)] == GoalDistances::kUnreachable) continue;
+      const Stays& there = occ.stays(w);
+      // Safe intervals of w that end at n.t + 1 or later, while the robot can still leave v.
+      auto k = static_cast<std::size_t>(
+          std::upper_bound(there.begin(), there.end(), n.t + 1,
+                           [](std::int32_t t, const auto& x) { return t < x.first; }) -
+          there.begin());
+      // Later intervals need a longer wait on v; a few are enough in practice and keep busy
+      // cells (hundreds of stays) from flooding the open list.
+      for (std::size_t tried = 0; k <= there.size() && tried < kIntervalsPerMove; ++k, ++tried) {
+        const std::int32_t begin = interval_begin(there, k);
+        const std::int32_t arrive = std::max(n.t + 1, begin);
+        if (begin == kForever || arrive > leave_by + (leave_by == kForever ? 0 : 1)) break;
+        if (arrive > interval_end(there, k) || f_of(w, arrive) > limits.horizon) {
+          if (f_of(w, arrive) > limits.horizon) break;
+          continue;
+        }
+        // A swap: the robot whose stay on w ends as the robot gets there would come to v, and v
+        // is not free then only when the robot leaves at the end of its interval.
+        if (arrive == begin && k > 0 && leave_by != kForever && arrive == leave_by + 1 &&
+            there[k - 1].robot == here[static_cast<std::size_t>(n.interval)].robot) {
+          continue;
+        }
+        push(w, static_cast<std::int32_t>(k), arrive, top.node);
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace tracs::improve_detail

@@ -1,0 +1,57 @@
+// One robot's fastest path to its goal among the others' fixed paths (the low level of
+// prioritized planning): safe-interval path planning (Phillips and Likhachev, "SIPP: Safe
+// Interval Path Planning for Dynamic Environments", ICRA 2011) along the routing graph's
+// allowed moves. A state is a cell and one of its safe intervals (the steps between two
+// robots' stays there), reached as early as possible; waiting is free within an interval, so
+// long waits cost one state instead of one per step. Vertex and swap conflicts are avoided,
+// and the path ends on the goal in its last interval, from which nobody else stands there
+// again, so the robot can stay (SPEC §1, `stay`).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "occupancy_table.hpp"
+#include "tracs/goal_distances.hpp"
+
+namespace tracs::improve_detail {
+
+struct SearchLimits {
+  std::int32_t horizon = 0;        // the path may not end after this step
+  std::size_t max_expansions = 0;  // states expanded before the search gives up
+};
+
+class SpaceTimeSearch {
+ public:
+  explicit SpaceTimeSearch(const MoveTable& moves) : moves_(&moves) {}
+
+  // dist[v]: allowed moves from v to the goal. Fills `out` (out[t], out.back() == goal) and
+  // returns true, or returns false when no path ends within the limits.
+  bool plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,
+            std::int32_t goal, const SearchLimits& limits, DensePath& out);
+  std::size_t expanded() const { return expanded_; }
+
+ private:
+  struct Node {
+    std::int32_t v, interval, t, parent;  // reached cell v's safe interval at step t
+  };
+  struct Open {
+    std::int32_t f, t, node;
+  };
+  // The best arrival recorded for (v, interval): a pointer into the table, inserted as
+  // kForever when new.
+  std::int32_t& best(std::int32_t v, std::int32_t interval);
+  void clear_best();
+
+  const MoveTable* moves_;
+  std::vector<Node> nodes_;
+  std::vector<Open> open_;           // a heap: lowest f first, then the later step
+  std::vector<std::uint64_t> keys_;  // open addressing: key + 1, 0 empty
+  std::vector<std::int32_t> values_;
+  std::vector<std::size_t> used_;
+  std::size_t expanded_ = 0;
+};
+
+}  // namespace tracs::improve_detail

@@ -1,0 +1,174 @@
+// Plan improvement by large neighbourhood search (plan_improvement.hpp): exact small plans, the
+// stay rule at goals, bad input, and the planner's phase on the staged dense fleet. Every plan
+// goes through the validator and check_plan.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "planner_test_util.hpp"
+#include "scheduler_test_util.hpp"
+#include "tracs/plan_improvement.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/validator.hpp"
+
+namespace tracs {
+namespace {
+
+using testutil::at;
+
+// Every move between free neighbours allowed.
+RoutingGraph open_graph(const Grid& grid) {
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(mask.size()); ++c) {
+    if (grid.is_free(c)) mask[static_cast<std::size_t>(c)] = kEast | kWest | kSouth | kNorth;
+  }
+  return RoutingGraph::from_moves(grid, std::move(mask));
+}
+
+Instance instance_of(const std::vector<std::vector<Cell>>& paths) {
+  Instance inst;
+  for (const auto& p : paths) {
+    inst.starts.push_back(p.front());
+    inst.goals.push_back(p.back());
+  }
+  return inst;
+}
+
+void expect_valid(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
+  Solution s;
+  s.variant = Variant::kStay;
+  s.paths = paths;
+  testutil::expect_valid_plan(g, instance_of(paths), s);
+}
+
+ImproveOptions iterations(std::size_t n) {
+  ImproveOptions o;
+  o.time_s = 0;
+  o.iterations = n;
+  return o;
+}
+
+TEST(PlanImprovement, DropsNeedlessWaitsOfALoneRobot) {
+  const Grid grid = testutil::grid_from({"....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto c = [&](int x) { return at(grid, x, 0); };
+  std::vector<std::vector<Cell>> paths = {{c(0), c(0), c(0), c(1), c(1), c(2), c(3), c(4)}};
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(4));
+  EXPECT_EQ(r.flowtime_before, 7);
+  EXPECT_EQ(r.flowtime_after, 4);
+  EXPECT_EQ(r.accepted, 1U);  // then nothing better is left
+  EXPECT_EQ(r.iterations, 4U);
+  EXPECT_EQ(paths[0], (std::vector<Cell>{c(0), c(1), c(2), c(3), c(4)}));
+  expect_valid(g, paths);
+}
+
+TEST(PlanImprovement, ARobotParksOnlyAfterTheLastRobotCrossingItsGoal) {
+  // Two rows of five. Robot 0 drives along the top row; robot 1 starts under (2,0), its goal.
+  // The optimum is 7: robot 0 straight on (4) and robot 1 up once it has passed (3), or robot 1
+  // up at once (1) and robot 0 round it through the bottom row (6). Never 5 or 6.
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto b = [&](int x) { return at(grid, x, 1); };
+  std::vector<std::vector<Cell>> paths = {{a(0), a(1), a(2), a(3), a(4)},
+                                          {b(2), b(2), b(2), b(2), b(2), b(2), b(2), a(2)}};
+  expect_valid(g, paths);
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(20));
+  EXPECT_EQ(r.flowtime_before, 4 + 7);
+  EXPECT_EQ(r.flowtime_after, 7);
+  expect_valid(g, paths);
+}
+
+TEST(PlanImprovement, KeepsToTheAllowedMoves) {
+  // The top row allows east only, the bottom row west only, the ends both ways: robot 0 at
+  // (3,0) must go round to (1,0) (east, down, west along the bottom, up, east: 6 moves), not
+  // back two cells. Its plan waits first; the improved plan is the way round, on time.
+  const Grid grid = testutil::grid_from({".....", "....."});
+  std::vector<std::uint8_t> mask(10, 0);
+  for (int x = 0; x < 5; ++x) {
+    mask[static_cast<std::size_t>(at(grid, x, 0))] = x < 4 ? kEast : kSouth;
+    mask[static_cast<std::size_t>(at(grid, x, 1))] = x > 0 ? kWest : kNorth;
+  }
+  const RoutingGraph g = RoutingGraph::from_moves(grid, std::move(mask));
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto b = [&](int x) { return at(grid, x, 1); };
+  std::vector<std::vector<Cell>> paths = {{a(3), a(3), a(3), a(4), b(4), b(3), b(2), b(1), b(0), a(0), a(1)}};
+  expect_valid(g, paths);
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(3));
+  EXPECT_EQ(r.flowtime_after, 8);
+  EXPECT_EQ(paths[0], (std::vector<Cell>{a(3), a(4), b(4), b(3), b(2), b(1), b(0), a(0), a(1)}));
+  expect_valid(g, paths);
+}
+
+TEST(PlanImprovement, LeavesAnUnsolvedOrForeignPlanAlone) {
+  const Grid grid = testutil::grid_from({"....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto c = [&](int x) { return at(grid, x, 0); };
+  Instance inst;
+  inst.starts = {c(0)};
+  inst.goals = {c(4)};
+  std::vector<std::vector<Cell>> paths = {{c(0), c(0), c(1)}};  // does not reach the goal
+  const auto before = paths;
+  const ImproveReport r = improve_plan(g, inst, paths, iterations(5));
+  EXPECT_EQ(r.iterations, 0U);
+  EXPECT_EQ(paths, before);
+  paths = {{c(0), kNoCell}};
+  EXPECT_EQ(improve_plan(g, inst, paths, iterations(5)).iterations, 0U);
+  // Neither a time budget nor an iteration bound: nothing runs.
+  paths = {{c(0), c(0), c(1), c(2), c(3), c(4)}};
+  EXPECT_EQ(improve_plan(g, inst, paths, iterations(0)).iterations, 0U);
+  EXPECT_EQ(paths[0].size(), 6U);
+}
+
+TEST(PlanImprovement, KeepsNoFinishPastTheStepLimit) {
+  // The only better plan for robot 1 needs robot 0 round the bottom row (finish 6); with a step
+  // limit of 5 it may only wait less: the optimum within the limit is 4 + 3.
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto b = [&](int x) { return at(grid, x, 1); };
+  std::vector<std::vector<Cell>> paths = {{a(0), a(1), a(2), a(3), a(4)},
+                                          {b(2), b(2), b(2), b(2), b(2), a(2)}};
+  const Termination limit(0, 5);
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(20), &limit);
+  EXPECT_EQ(r.flowtime_after, 7);
+  EXPECT_EQ(paths[0].size(), 5U);  // robot 0 straight on, robot 1 up at step 3
+  EXPECT_EQ(paths[1], (std::vector<Cell>{b(2), b(2), b(2), a(2)}));
+  expect_valid(g, paths);
+}
+
+TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
+  // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first (flowtime 190,412); a few
+  // hundred neighbourhoods lower it, the plan stays valid and on the graph's moves, and a seed
+  // bounded by iterations gives the same plan again.
+  const auto [inst, bg] =
+      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 1000);
+  PlanOptions opt;
+  opt.time_limit_s = 300;
+  const PlanResult plain = solve(bg, inst, opt);
+  ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
+  EXPECT_FALSE(plain.metrics.improve.used);
+  opt.improve = true;
+  opt.improvement = iterations(300);
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const ImproveReport& r = res.metrics.improve;
+  EXPECT_TRUE(r.used);
+  EXPECT_EQ(r.iterations, 300U);
+  EXPECT_GT(r.accepted, 0U);
+  EXPECT_EQ(r.accepted, r.accepted_by[0] + r.accepted_by[1] + r.accepted_by[2]);
+  EXPECT_FALSE(r.cut_short);
+  EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
+  EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,432 (-8.9%)
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(bg.graph, inst, res.solution);
+  EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
+  opt.improvement.seed = 1;  // another seed, another (valid) plan
+  const PlanResult other = solve(bg, inst, opt);
+  testutil::expect_valid_plan(bg.graph, inst, other.solution);
+  EXPECT_NE(other.solution.paths, res.solution.paths);
+}
+
+}  // namespace
+}  // namespace tracs
