@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <numeric>
 #include <optional>
+#include <span>
 
 #include "occupancy_table.hpp"
 #include "space_time_search.hpp"
@@ -64,8 +66,10 @@ class DistanceCache {
 
 class Lns {
  public:
-  Lns(const MoveTable& moves, const Instance& inst, const ImproveOptions& options, std::int32_t horizon)
-      : moves_(moves),
+  Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
+      std::int32_t horizon)
+      : grid_(grid),
+        moves_(moves),
         options_(options),
         horizon_(horizon),
         rng_(options.seed),
@@ -74,7 +78,9 @@ class Lns {
         dist_(moves, dense_goals(moves, inst)) {}
 
   // Takes the plan in; false when it is not a solved plan on the graph's cells or the deadline
-  // passed while the distances were computed.
+  // passed. The lower bounds start as Manhattan distances, each replaced by the distance along
+  // the allowed moves once that robot's table is made: a BFS for every robot up front would
+  // cost seconds on the largest presets (20,000 robots, 143k cells).
   bool load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
     const std::size_t n = inst.size();
     paths_.resize(n);
@@ -89,7 +95,8 @@ class Lns {
       }
       if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
       while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
-      lb_[i] = static_cast<std::int32_t>(dist_.get(i)[static_cast<std::size_t>(p.front())]);
+      const Point s = grid_.point(inst.starts[i]), g = grid_.point(inst.goals[i]);
+      lb_[i] = std::abs(s.x - g.x) + std::abs(s.y - g.y);
     }
     for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
     return true;
@@ -130,6 +137,12 @@ class Lns {
     return g;
   }
   std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
+  // Robot r's distances to its goal, its lower bound made exact on the way.
+  std::span<const std::uint32_t> distances(std::int32_t r) {
+    const auto d = dist_.get(static_cast<std::size_t>(r));
+    lb_[r] = static_cast<std::int32_t>(d[static_cast<std::size_t>(paths_[r].front())]);
+    return d;
+  }
 
   Rule pick_rule() {
     const double total = weights_[0] + weights_[1] + weights_[2];
@@ -167,6 +180,7 @@ class Lns {
       return {};
     }
     tabu_[a] = 1;
+    const auto dist = distances(a);
     std::vector<std::int32_t> group{a};
     const DensePath& pa = paths_[a];
     std::vector<OccupancyTable::Stay> crossing;
@@ -178,7 +192,6 @@ class Lns {
       if (group.size() * 2 > options_.neighborhood) break;
       add(group, s.robot);
     }
-    const auto dist = dist_.get(static_cast<std::size_t>(a));
     std::int32_t v = pa.front();
     for (std::int32_t t = 0; group.size() < options_.neighborhood; ++t) {
       const std::int32_t o = occ_.occupant(v, t);
@@ -238,6 +251,7 @@ class Lns {
   std::int64_t replan(std::vector<std::int32_t>& group) {
     std::int64_t old_sum = 0, lb_left = 0;
     for (std::int32_t r : group) {
+      distances(r);  // the exact bound, for the room below
       old_sum += finish(r);
       lb_left += lb_[r];
       occ_.remove(r, paths_[r]);
@@ -255,8 +269,7 @@ class Lns {
       bool found = false;
       if (horizon >= lb_[r]) {
         const SearchLimits limits{horizon, options_.max_expansions};
-        found = search_.plan(occ_, dist_.get(static_cast<std::size_t>(r)), paths_[r].front(),
-                             paths_[r].back(), limits, fresh_[done]);
+        found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       }
       if (!found && occ_.fits(paths_[r])) {
         fresh_[done] = paths_[r];
@@ -275,6 +288,7 @@ class Lns {
     return keep ? old_sum - new_sum : 0;
   }
 
+  const Grid& grid_;
   const MoveTable& moves_;
   const ImproveOptions& options_;
   std::int32_t horizon_;
@@ -300,7 +314,7 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   if (stop != nullptr && stop->max_steps() > 0) {
     horizon = static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), horizon));
   }
-  Lns lns(moves, inst, options, horizon);
+  Lns lns(graph.grid(), moves, inst, options, horizon);
   if (!lns.load(paths, inst, stop)) {
     report.cut_short = stop != nullptr && stop->time_up();
     report.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -76,13 +76,22 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   const auto f_of = [&](std::int32_t v, std::int32_t t) {
     return std::max(t + static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), ready);
   };
-  const auto later = [](const Open& a, const Open& b) { return a.f != b.f ? a.f > b.f : a.t < b.t; };
+  // Ties: nearer the goal first, then the later step. While the goal is taken until `ready`
+  // every state that can still make it ties at f = ready; going near the goal to wait there
+  // finds the way in far sooner than waiting anywhere (random-1, N = 1000, 3,000
+  // neighbourhoods: 1.55-1.58x the lower bound against 1.66-1.73x by the later step alone).
+  const auto later = [](const Open& a, const Open& b) {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.h != b.h) return a.h > b.h;
+    return a.t < b.t;
+  };
   const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
     std::int32_t& b = best(v, k);
     if (b <= t) return;
     b = t;
     nodes_.push_back({v, k, t, parent});
-    open_.push_back({f_of(v, t), t, static_cast<std::int32_t>(nodes_.size() - 1)});
+    open_.push_back({f_of(v, t), static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), t,
+                     static_cast<std::int32_t>(nodes_.size() - 1)});
     std::push_heap(open_.begin(), open_.end(), later);
   };
   {

@@ -38,7 +38,7 @@ class SpaceTimeSearch {
     std::int32_t v, interval, t, parent;  // reached cell v's safe interval at step t
   };
   struct Open {
-    std::int32_t f, t, node;
+    std::int32_t f, h, t, node;  // h: moves left to the goal
   };
   // The best arrival recorded for (v, interval): a pointer into the table, inserted as
   // kForever when new.
@@ -47,7 +47,7 @@ class SpaceTimeSearch {
 
   const MoveTable* moves_;
   std::vector<Node> nodes_;
-  std::vector<Open> open_;           // a heap: lowest f first, then the later step
+  std::vector<Open> open_;           // a heap: lowest f first, then lowest h, then the later step
   std::vector<std::uint64_t> keys_;  // open addressing: key + 1, 0 empty
   std::vector<std::int32_t> values_;
   std::vector<std::size_t> used_;

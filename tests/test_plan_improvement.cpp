@@ -160,7 +160,7 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_FALSE(r.cut_short);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,432 (-8.9%)
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,214 (-9.0%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);

@@ -28,7 +28,7 @@ struct ImproveOptions {
   std::size_t iterations = 0;    // neighbourhoods tried before stopping (0: until the time)
   std::size_t neighborhood = 8;  // robots replanned together
   // One robot's search gives up after expanding this many states (warehouse-10-20-10-2-1, N = 1000,
-  // random-1, 6 s: 1.52x the lower bound with 5,000, 1.59x with 10,000, 1.86x with 20,000).
+  // random-1, 5 s: 1.47x the lower bound with 2,500 or 5,000, 1.56x with 10,000).
   std::size_t max_expansions = 5000;
   std::uint64_t seed = 0;
 };
