@@ -21,11 +21,13 @@ struct StressCase {
   std::uint64_t seed = 0;
   WarehouseLayout layout;
   std::size_t n = 0;    // 1 .. max_density x free cells
-  PlanOptions options;  // variant, rho, headway, k drawn at random; reorder on odd seeds
+  PlanOptions options;  // variant, rho, headway, k drawn at random; reorder on odd seeds,
+                        // improve on every third
 };
 // Layout: shelves 2-12 x 1-3, aisles and cross aisles 1-3, 1-8 x 1-6 blocks, border 0-2,
 // workstations 0-6 per side, wall or not; rho in [0.1, 1], headway 0-3, k 1-6, either variant;
-// the reordering pass (PlanOptions::reorder) on odd seeds.
+// the reordering pass (PlanOptions::reorder) on odd seeds and the improvement phase
+// (PlanOptions::improve, 50 neighbourhoods: deterministic) on seeds = 2 mod 3.
 StressCase stress_case(std::uint64_t seed, double max_density = 0.3);
 
 struct StressOptions {

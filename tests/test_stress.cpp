@@ -43,6 +43,7 @@ TEST(Stress, CasesAreSeededAndWithinTheirRanges) {
     EXPECT_GE(c.options.router.k, 1);
     EXPECT_LE(c.options.router.k, 6);
     EXPECT_EQ(c.options.reorder, seed % 2 == 1);
+    EXPECT_EQ(c.options.improve, seed % 3 == 2);
   }
 }
 
@@ -70,10 +71,13 @@ TEST(Stress, EveryPlanValidNoCrashNoHangUnsolvedCounted) {
   ASSERT_EQ(t.rows.size(), o.count);
   const int outcome = t.column("outcome");
   const int seed = t.column("seed");
+  const int improve = t.column("improve");
   ASSERT_GE(outcome, 0);
+  ASSERT_GE(improve, 0);
   std::set<std::string> unsolved;
   for (const auto& row : t.rows) {
     EXPECT_TRUE(row[outcome] == "solved" || row[outcome] == "unsolved") << row[seed];
+    EXPECT_EQ(row[improve], std::stoull(row[seed]) % 3 == 2 ? "1" : "0") << row[seed];
     if (row[outcome] == "unsolved") unsolved.insert(row[seed]);
   }
   EXPECT_EQ(unsolved.size(), s.unsolved);
