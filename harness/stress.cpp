@@ -174,10 +174,10 @@ StressCase stress_case(std::uint64_t seed, double max_density) {
 
 StressSummary run_stress(const StressOptions& o) {
   std::filesystem::create_directories(o.out_dir / "plans");
-  CsvWriter csv(
-      o.out_dir / "stress.csv",
-      {"seed", "width", "height", "free_cells", "n", "variant", "rho", "headway", "k", "reorder", "improve", "outcome",
-       "planner_status", "robots_at_goal", "makespan", "flowtime", "wall_ms", "peak_rss_mb", "message"});
+  CsvWriter csv(o.out_dir / "stress.csv",
+                {"seed", "width", "height", "free_cells", "n", "variant", "rho", "headway", "k", "reorder",
+                 "improve", "outcome", "planner_status", "robots_at_goal", "makespan", "flowtime", "wall_ms",
+                 "peak_rss_mb", "message"});
   StressSummary sum;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
@@ -218,9 +218,9 @@ StressSummary run_stress(const StressOptions& o) {
     csv.append({std::to_string(seed), std::to_string(grid.width()), std::to_string(grid.height()),
                 std::to_string(grid.free_count()), std::to_string(c.n), std::string(to_string(v)),
                 fmt::format("{:.3f}", c.options.rho), std::to_string(c.options.headway),
-                std::to_string(c.options.router.k), c.options.reorder ? "1" : "0", c.options.improve ? "1" : "0", r.outcome,
-                r.planner_status, std::to_string(r.robots_at_goal), std::to_string(r.makespan),
-                std::to_string(r.flowtime), fmt::format("{:.1f}", child.wall_ms),
+                std::to_string(c.options.router.k), c.options.reorder ? "1" : "0",
+                c.options.improve ? "1" : "0", r.outcome, r.planner_status, std::to_string(r.robots_at_goal),
+                std::to_string(r.makespan), std::to_string(r.flowtime), fmt::format("{:.1f}", child.wall_ms),
                 fmt::format("{:.1f}", child.peak_rss_mb), r.message.substr(0, 300)});
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && (now - last > std::chrono::seconds(2) || i + 1 == o.count)) {
