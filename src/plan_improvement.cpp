@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <numeric>
 #include <optional>
 #include <span>
 
@@ -216,8 +215,8 @@ class Lns {
     const auto t0 = static_cast<std::int32_t>(rng_.below(p.size()));
     constexpr std::int32_t kWindow = 8;
     std::vector<std::int32_t> group{r}, cells{p[static_cast<std::size_t>(t0)]};
-    std::vector<std::uint8_t>& mark = mark_;
-    mark.assign(static_cast<std::size_t>(moves_.size()), 0);
+    std::vector<std::uint8_t>& mark = mark_;  // all 0 between calls
+    mark.resize(static_cast<std::size_t>(moves_.size()), 0);
     mark[static_cast<std::size_t>(cells[0])] = 1;
     for (std::size_t h = 0; h < cells.size() && h < 256 && group.size() < options_.neighborhood; ++h) {
       for (const auto& s : occ_.stays(cells[h])) {
@@ -232,6 +231,7 @@ class Lns {
         }
       }
     }
+    for (std::int32_t c : cells) mark[static_cast<std::size_t>(c)] = 0;
     return group;
   }
 

@@ -3,6 +3,7 @@
 // goes through the validator and check_plan.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <vector>
 
 #include "planner_test_util.hpp"
@@ -118,6 +119,28 @@ TEST(PlanImprovement, LeavesAnUnsolvedOrForeignPlanAlone) {
   paths = {{c(0), c(0), c(1), c(2), c(3), c(4)}};
   EXPECT_EQ(improve_plan(g, inst, paths, iterations(0)).iterations, 0U);
   EXPECT_EQ(paths[0].size(), 6U);
+}
+
+TEST(PlanImprovement, StopsAtItsBudgetOrTheDeadline) {
+  const Grid grid = testutil::grid_from({"....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto c = [&](int x) { return at(grid, x, 0); };
+  const std::vector<std::vector<Cell>> plan = {{c(0), c(0), c(1), c(2), c(3), c(4)}};
+  std::vector<std::vector<Cell>> paths = plan;
+  ImproveOptions budget;
+  budget.time_s = 0.05;  // no iteration bound: the budget alone ends it
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, budget);
+  EXPECT_GT(r.iterations, 1U);
+  EXPECT_GE(r.ms, 50.0);
+  EXPECT_FALSE(r.cut_short);
+  EXPECT_EQ(r.flowtime_after, 4);
+  // A deadline already passed: nothing runs and the plan is left alone.
+  paths = plan;
+  const Termination passed(1e-9, 0, Termination::Clock::now() - std::chrono::seconds(1));
+  const ImproveReport late = improve_plan(g, instance_of(paths), paths, iterations(100), &passed);
+  EXPECT_TRUE(late.cut_short);
+  EXPECT_EQ(late.iterations, 0U);
+  EXPECT_EQ(paths, plan);
 }
 
 TEST(PlanImprovement, KeepsNoFinishPastTheStepLimit) {
