@@ -23,6 +23,11 @@ using improve_detail::SpaceTimeSearch;
 using Clock = std::chrono::steady_clock;
 
 enum Rule : std::size_t { kDelayed = 0, kArea = 1, kRandom = 2 };
+constexpr double kTraceMs = 50;  // the anytime profile's spacing
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 // Each robot's distances to its goal, kept while they fit in a memory bound and recomputed
 // into a scratch table once they do not (a 10k fleet on a 143k-cell map would need 5.7 GB).
@@ -317,10 +322,11 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   Lns lns(graph.grid(), moves, inst, options, horizon);
   if (!lns.load(paths, inst, stop)) {
     report.cut_short = stop != nullptr && stop->time_up();
-    report.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    report.ms = since(t0);
     return report;
   }
   report.flowtime_before = report.flowtime_after = lns.flowtime();
+  report.trace.emplace_back(since(t0), report.flowtime_before);
   const std::optional<Clock::time_point> budget =
       options.time_s > 0 ? std::optional(t0 + std::chrono::duration_cast<Clock::duration>(
                                                   std::chrono::duration<double>(options.time_s)))
@@ -333,11 +339,16 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
     }
     if (budget && Clock::now() >= *budget) break;
     ++report.iterations;
-    if (lns.iterate(report)) ++report.accepted;
+    if (lns.iterate(report)) {
+      ++report.accepted;
+      const double at = since(t0);
+      if (at >= report.trace.back().first + kTraceMs) report.trace.emplace_back(at, lns.flowtime());
+    }
   }
   report.flowtime_after = lns.flowtime();
   if (report.accepted > 0) paths = lns.paths();
-  report.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  report.ms = since(t0);
+  report.trace.emplace_back(report.ms, report.flowtime_after);
   return report;
 }
 

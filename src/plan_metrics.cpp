@@ -119,7 +119,8 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"flowtime_before", im.flowtime_before},
                   {"flowtime_after", im.flowtime_after},
                   {"cut_short", im.cut_short},
-                  {"ms", im.ms}};
+                  {"ms", im.ms},
+                  {"trace", im.trace}};
   const StagingReport& st = m.staging;
   j["staging"] = {{"used", st.used},
                   {"status", std::string(to_string(st.status))},

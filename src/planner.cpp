@@ -376,7 +376,11 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     res.metrics.reorder.ms = ms_since(r0);
   }
   if (options.improve && options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
-    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &stop);
+    // It stops at nine tenths of the time limit: the metrics and the self-check after it keep
+    // polling the deadline, and a plan that is solved must not end as time_limit there.
+    const Termination improve_stop(
+        options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s, max_steps, clock_start);
+    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &improve_stop);
     res.metrics.improve.used = true;
     if (res.metrics.improve.accepted > 0) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
   }

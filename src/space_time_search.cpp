@@ -26,38 +26,35 @@ std::int32_t interval_end(const Stays& s, std::size_t k) { return k == s.size() 
 }  // namespace
 
 std::int32_t& SpaceTimeSearch::best(std::int32_t v, std::int32_t interval) {
-  if (used_.size() * 2 >= keys_.size()) {  // grow, rehashing what is recorded
-    std::vector<std::pair<std::uint64_t, std::int32_t>> kept;
+  if (used_.size() * 2 >= slots_.size()) {  // grow, rehashing what is recorded
+    std::vector<Slot> kept;
     kept.reserve(used_.size());
-    for (std::size_t s : used_) kept.emplace_back(keys_[s], values_[s]);
-    keys_.assign(std::max<std::size_t>(1024, keys_.size() * 2), 0);
-    values_.assign(keys_.size(), kForever);
+    for (std::size_t s : used_) kept.push_back(slots_[s]);
+    slots_.assign(std::max<std::size_t>(1024, slots_.size() * 2), Slot{});
     used_.clear();
-    const std::size_t mask = keys_.size() - 1;
-    for (const auto& [k, val] : kept) {
-      std::size_t s = mix(k) & mask;
-      while (keys_[s] != 0) s = (s + 1) & mask;
-      keys_[s] = k;
-      values_[s] = val;
+    const std::size_t mask = slots_.size() - 1;
+    for (const Slot& x : kept) {
+      std::size_t s = mix(x.key) & mask;
+      while (slots_[s].key != 0) s = (s + 1) & mask;
+      slots_[s] = x;
       used_.push_back(s);
     }
   }
   const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(interval)) << 32 |
                              static_cast<std::uint32_t>(v)) +
                             1;
-  const std::size_t mask = keys_.size() - 1;
+  const std::size_t mask = slots_.size() - 1;
   std::size_t s = mix(key) & mask;
-  while (keys_[s] != 0 && keys_[s] != key) s = (s + 1) & mask;
-  if (keys_[s] == 0) {
-    keys_[s] = key;
-    values_[s] = kForever;
+  while (slots_[s].key != 0 && slots_[s].key != key) s = (s + 1) & mask;
+  if (slots_[s].key == 0) {
+    slots_[s] = Slot{key, kForever};
     used_.push_back(s);
   }
-  return values_[s];
+  return slots_[s].best;
 }
 
 void SpaceTimeSearch::clear_best() {
-  for (std::size_t s : used_) keys_[s] = 0;
+  for (std::size_t s : used_) slots_[s].key = 0;
   used_.clear();
 }
 

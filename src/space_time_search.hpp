@@ -47,9 +47,12 @@ class SpaceTimeSearch {
 
   const MoveTable* moves_;
   std::vector<Node> nodes_;
-  std::vector<Open> open_;           // a heap: lowest f first, then lowest h, then the later step
-  std::vector<std::uint64_t> keys_;  // open addressing: key + 1, 0 empty
-  std::vector<std::int32_t> values_;
+  std::vector<Open> open_;  // a heap: lowest f first, then lowest h, then the later step
+  struct Slot {             // open addressing: key + 1 (0: empty) and the best arrival there
+    std::uint64_t key = 0;
+    std::int32_t best = 0;
+  };
+  std::vector<Slot> slots_;
   std::vector<std::size_t> used_;
   std::size_t expanded_ = 0;
 };

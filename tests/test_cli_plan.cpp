@@ -65,6 +65,15 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), m["flowtime_after"].get<long long>());
   const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 400 --solution " + js);
   EXPECT_EQ(v.code, 0) << v.output;
+  // A budget past the time limit: the phase stops short of it and the plan is still solved.
+  const auto cut = test::run_cli("plan --map " + kMap + " --scen " + kScen +
+                                 " -N 400 --time-limit 3 --improve 30 --json " + js);
+  ASSERT_EQ(cut.code, 0) << cut.output;
+  std::ifstream in2(js);
+  const nlohmann::json j2 = nlohmann::json::parse(in2);
+  EXPECT_TRUE(j2["metrics"]["improve"]["cut_short"].get<bool>());
+  EXPECT_LT(j2["metrics"]["planning_ms"].get<double>(), 3000.0);
+  EXPECT_TRUE(j2["metrics"]["validated"].get<bool>());
   // A time budget must be positive.
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 0").code, 2);
 }

@@ -183,6 +183,14 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_FALSE(r.cut_short);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
+  // The anytime profile runs from the plan before to the plan after, never back up.
+  ASSERT_GE(r.trace.size(), 2U);
+  EXPECT_EQ(r.trace.front().second, r.flowtime_before);
+  EXPECT_EQ(r.trace.back().second, r.flowtime_after);
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    EXPECT_GE(r.trace[i].first, r.trace[i - 1].first);
+    EXPECT_LE(r.trace[i].second, r.trace[i - 1].second);
+  }
   EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,214 (-9.0%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "tracs/instance.hpp"
@@ -38,8 +39,11 @@ struct ImproveReport {
   std::size_t iterations = 0, accepted = 0;
   std::array<std::size_t, 3> accepted_by{};  // by rule: delayed robot, area, random
   std::int64_t flowtime_before = 0, flowtime_after = 0;
-  bool cut_short = false;  // the deadline (not the budget) ended it
+  bool cut_short = false;  // the deadline of `stop` (not the budget or the bound) ended it
   double ms = 0;
+  // The anytime profile: (ms since the phase began, flowtime) at the start, after the first
+  // gain in each 50 ms, and at the end.
+  std::vector<std::pair<double, std::int64_t>> trace;
 };
 
 // paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Improves it in

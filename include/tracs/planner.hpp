@@ -82,8 +82,9 @@ struct PlanOptions {
   bool reorder = false;
   ReorderOptions reordering;
   // stay: then improve the solved plan by large neighbourhood search (plan_improvement.hpp) for
-  // improvement.time_s seconds and/or improvement.iterations neighbourhoods, within the time
-  // limit; every plan it keeps is valid. Off by default: it is an anytime phase that trades
+  // improvement.time_s seconds and/or improvement.iterations neighbourhoods, and at most until
+  // nine tenths of the time limit (the rest is for the metrics and the self-check); every plan
+  // it keeps is valid. Off by default: it is an anytime phase that trades
   // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.37x the lower
   // bound after 45 ms, about 1.5x after 6-8 s of improvement).
   bool improve = false;
