@@ -25,7 +25,7 @@ std::int32_t interval_end(const Stays& s, std::size_t k) { return k == s.size() 
 
 }  // namespace
 
-std::int32_t& SpaceTimeSearch::best(std::int32_t v, std::int32_t interval) {
+std::int32_t& SpaceTimeSearch::node_at(std::int32_t v, std::int32_t interval) {
   if (used_.size() * 2 >= slots_.size()) {  // grow, rehashing what is recorded
     std::vector<Slot> kept;
     kept.reserve(used_.size());
@@ -47,13 +47,13 @@ std::int32_t& SpaceTimeSearch::best(std::int32_t v, std::int32_t interval) {
   std::size_t s = mix(key) & mask;
   while (slots_[s].key != 0 && slots_[s].key != key) s = (s + 1) & mask;
   if (slots_[s].key == 0) {
-    slots_[s] = Slot{key, kForever};
+    slots_[s] = Slot{key, -1};
     used_.push_back(s);
   }
-  return slots_[s].best;
+  return slots_[s].node;
 }
 
-void SpaceTimeSearch::clear_best() {
+void SpaceTimeSearch::clear_nodes() {
   for (std::size_t s : used_) slots_[s].key = 0;
   used_.clear();
 }
@@ -62,7 +62,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
                            std::int32_t goal, const SearchLimits& limits, DensePath& out) {
   nodes_.clear();
   open_.clear();
-  clear_best();
+  clear_nodes();
   expanded_ = 0;
   const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
   if (dist[static_cast<std::size_t>(start)] == GoalDistances::kUnreachable || ready > limits.horizon)
@@ -83,10 +83,14 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     return a.t < b.t;
   };
   const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
-    std::int32_t& b = best(v, k);
-    if (b <= t) return;
-    b = t;
-    nodes_.push_back({v, k, t, parent});
+    std::int32_t& at = node_at(v, k);
+    if (at >= 0) {
+      Node& old = nodes_[static_cast<std::size_t>(at)];
+      if (old.t <= t) return;
+      old.dead = true;  // reached earlier now
+    }
+    at = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back({v, k, t, parent, false});
     open_.push_back({f_of(v, t), static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), t,
                      static_cast<std::int32_t>(nodes_.size() - 1)});
     std::push_heap(open_.begin(), open_.end(), later);
@@ -102,7 +106,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     const Open top = open_.back();
     open_.pop_back();
     const Node n = nodes_[static_cast<std::size_t>(top.node)];
-    if (best(n.v, n.interval) < n.t) continue;  // reached earlier since
+    if (n.dead) continue;
     const Stays& here = occ.stays(n.v);
     const std::int32_t leave_by = interval_end(here, static_cast<std::size_t>(n.interval));  // last step on v
     if (n.v == goal && leave_by == kForever) {

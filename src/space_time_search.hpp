@@ -36,21 +36,22 @@ class SpaceTimeSearch {
  private:
   struct Node {
     std::int32_t v, interval, t, parent;  // reached cell v's safe interval at step t
+    bool dead;                            // another node reached it earlier
   };
   struct Open {
     std::int32_t f, h, t, node;  // h: moves left to the goal
   };
-  // The best arrival recorded for (v, interval): a pointer into the table, inserted as
-  // kForever when new.
-  std::int32_t& best(std::int32_t v, std::int32_t interval);
-  void clear_best();
+  // The node that reached (v, interval) earliest so far, -1 when none: a reference into the
+  // table, valid until the next call.
+  std::int32_t& node_at(std::int32_t v, std::int32_t interval);
+  void clear_nodes();
 
   const MoveTable* moves_;
   std::vector<Node> nodes_;
   std::vector<Open> open_;  // a heap: lowest f first, then lowest h, then the later step
-  struct Slot {             // open addressing: key + 1 (0: empty) and the best arrival there
+  struct Slot {             // open addressing: key + 1 (0: empty) and its node
     std::uint64_t key = 0;
-    std::int32_t best = 0;
+    std::int32_t node = -1;
   };
   std::vector<Slot> slots_;
   std::vector<std::size_t> used_;
