@@ -26,20 +26,10 @@ RoutingGraph open_graph(const Grid& grid) {
   return RoutingGraph::from_moves(grid, std::move(mask));
 }
 
-Instance instance_of(const std::vector<std::vector<Cell>>& paths) {
-  Instance inst;
-  for (const auto& p : paths) {
-    inst.starts.push_back(p.front());
-    inst.goals.push_back(p.back());
-  }
-  return inst;
-}
+using testutil::instance_of;
 
 void expect_valid(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
-  Solution s;
-  s.variant = Variant::kStay;
-  s.paths = paths;
-  testutil::expect_valid_plan(g, instance_of(paths), s);
+  testutil::expect_valid_plan(g, instance_of(paths), testutil::stay_solution(paths));
 }
 
 ImproveOptions iterations(std::size_t n) {
@@ -164,11 +154,10 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first (flowtime 190,412); a few
   // hundred neighbourhoods lower it, the plan stays valid and on the graph's moves, and a seed
   // bounded by iterations gives the same plan again.
-  const auto [inst, bg] =
-      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 1000);
-  PlanOptions opt;
-  opt.time_limit_s = 300;
-  const PlanResult plain = solve(bg, inst, opt);
+  const testutil::DenseFleet fleet = testutil::dense_fleet();
+  const auto& [inst, bg] = fleet.data;
+  const PlanResult& plain = fleet.plain;
+  PlanOptions opt = fleet.options;
   ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
   EXPECT_FALSE(plain.metrics.improve.used);
   opt.improve = true;

@@ -24,20 +24,9 @@ struct Overtake {
   Cell b(int x) const { return at(grid, x, 1); }
 };
 
-Instance instance_of(const std::vector<std::vector<Cell>>& paths) {
-  Instance inst;
-  for (const auto& p : paths) {
-    inst.starts.push_back(p.front());
-    inst.goals.push_back(p.back());
-  }
-  return inst;
-}
-
 void expect_valid(const Grid& grid, const std::vector<std::vector<Cell>>& paths) {
-  Solution s;
-  s.variant = Variant::kStay;
-  s.paths = paths;
-  const ValidationReport report = validate_solution(grid, instance_of(paths), s);
+  const ValidationReport report =
+      validate_solution(grid, testutil::instance_of(paths), testutil::stay_solution(paths));
   EXPECT_TRUE(report.valid) << (report.violations.empty() ? "" : report.violations.front().describe());
 }
 
@@ -108,11 +97,10 @@ TEST(PlanReordering, LeavesAPlanThatCannotImproveAlone) {
 TEST(PlanReordering, ShortensTheStagedPlanOfADenseFleet) {
   // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first; the pass lowers the flowtime
   // and the plan stays valid and on the graph's moves.
-  const auto [inst, bg] =
-      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 1000);
-  PlanOptions opt;
-  opt.time_limit_s = 300;
-  const PlanResult plain = solve(bg, inst, opt);
+  const testutil::DenseFleet fleet = testutil::dense_fleet();
+  const auto& [inst, bg] = fleet.data;
+  const PlanResult& plain = fleet.plain;
+  PlanOptions opt = fleet.options;
   ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
   EXPECT_FALSE(plain.metrics.reorder.used);
   opt.reorder = true;
