@@ -87,6 +87,7 @@ class Lns {
   // cost seconds on the largest presets (20,000 robots, 143k cells).
   bool load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
     const std::size_t n = inst.size();
+    if (paths.size() != n) return false;
     paths_.resize(n);
     lb_.resize(n);
     tabu_.assign(n, 0);
@@ -94,7 +95,7 @@ class Lns {
       if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
       DensePath& p = paths_[i];
       for (Cell c : paths[i]) {
-        if (c < 0 || moves_.id(c) < 0) return false;
+        if (!grid_.is_free(c) || moves_.id(c) < 0) return false;
         p.push_back(moves_.id(c));
       }
       if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
@@ -118,8 +119,10 @@ class Lns {
     std::vector<std::int32_t> group = neighbourhood(rule);
     if (group.size() < 2) group = random_group();
     const std::int64_t gain = replan(group);
-    weights_[rule] = (1 - kReaction) * weights_[rule] +
-                     kReaction * static_cast<double>(gain) / static_cast<double>(group.size());
+    // Kept above a floor, so that a rule that has not gained for long is still tried.
+    weights_[rule] =
+        std::max(kMinWeight, (1 - kReaction) * weights_[rule] +
+                                 kReaction * static_cast<double>(gain) / static_cast<double>(group.size()));
     if (gain > 0) ++report.accepted_by[rule];
     return gain > 0;
   }
@@ -134,6 +137,7 @@ class Lns {
 
  private:
   static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
+  static constexpr double kMinWeight = 0.01;
 
   static std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
     std::vector<std::int32_t> g;

@@ -105,6 +105,10 @@ TEST(PlanImprovement, LeavesAnUnsolvedOrForeignPlanAlone) {
   EXPECT_EQ(paths, before);
   paths = {{c(0), kNoCell}};
   EXPECT_EQ(improve_plan(g, inst, paths, iterations(5)).iterations, 0U);
+  paths = {{c(0), 1000}};  // off the grid
+  EXPECT_EQ(improve_plan(g, inst, paths, iterations(5)).iterations, 0U);
+  paths = {};  // not one path per robot
+  EXPECT_EQ(improve_plan(g, inst, paths, iterations(5)).iterations, 0U);
   // Neither a time budget nor an iteration bound: nothing runs.
   paths = {{c(0), c(0), c(1), c(2), c(3), c(4)}};
   EXPECT_EQ(improve_plan(g, inst, paths, iterations(0)).iterations, 0U);
