@@ -103,8 +103,8 @@ RunOutcome judge(const ChildResult& c, const Grid& grid, const Instance& inst, V
   return o;
 }
 
-void keep_failure(const std::filesystem::path& dir, std::uint64_t seed, const Grid& grid,
-                  const Instance& inst) {
+void keep_instance(const std::filesystem::path& dir, std::uint64_t seed, const Grid& grid,
+                   const Instance& inst) {
   std::filesystem::create_directories(dir);
   const std::string stem = fmt::format("stress-{}", seed);
   std::ofstream(dir / (stem + ".map")) << [&] {
@@ -133,8 +133,10 @@ void write_summary(const StressOptions& o, const StressSummary& s, double second
   md += "| solved | unsolved | invalid | crashed | hung | error |\n|---:|---:|---:|---:|---:|---:|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} |\n\n", s.solved, s.unsolved, s.invalid, s.crashed, s.hung,
                     s.errors);
-  md += "Unsolved seeds (repeat one with `tracs bench stress --count 1 --seed SEED --out DIR`): " +
-        seed_list(s.unsolved_seeds) + "\n\n";
+  md +=
+      "Unsolved seeds (map and scen in unsolved/; repeat one with `tracs bench stress --count 1 --seed SEED "
+      "--out DIR`): " +
+      seed_list(s.unsolved_seeds) + "\n\n";
   md +=
       "Failed seeds (invalid, crashed, hung; map and scen in failures/): " + seed_list(s.failed_seeds) + "\n";
   write_text(o.out_dir / "summary.md", md);
@@ -205,13 +207,14 @@ StressSummary run_stress(const StressOptions& o) {
     } else if (r.outcome == "unsolved") {
       ++sum.unsolved;
       sum.unsolved_seeds.push_back(seed);
+      keep_instance(o.out_dir / "unsolved", seed, grid, inst);  // for other planners to try
     } else {
       (r.outcome == "invalid"   ? sum.invalid
        : r.outcome == "crashed" ? sum.crashed
        : r.outcome == "hung"    ? sum.hung
                                 : sum.errors)++;
       sum.failed_seeds.push_back(seed);
-      keep_failure(o.out_dir / "failures", seed, grid, inst);
+      keep_instance(o.out_dir / "failures", seed, grid, inst);
     }
     const bool failed = r.outcome != "solved" && r.outcome != "unsolved";
     if (!failed) std::filesystem::remove(plan_file, ec);  // failures keep their plan

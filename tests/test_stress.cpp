@@ -3,6 +3,7 @@
 // runs are allowed but counted. 200 runs in the release builds (about 31 s: an unsolved stay
 // run ends only after the search and its retries), 40 under the sanitizers;
 // TRACS_STRESS_COUNT overrides.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -13,6 +14,8 @@
 #include "harness/csv_writer.hpp"
 #include "harness/stress.hpp"
 #include "tracs/grid_search.hpp"
+#include "tracs/map_io.hpp"
+#include "tracs/scen_io.hpp"
 
 namespace tracs {
 namespace {
@@ -81,7 +84,16 @@ TEST(Stress, EveryPlanValidNoCrashNoHangUnsolvedCounted) {
     if (row[outcome] == "unsolved") unsolved.insert(row[seed]);
   }
   EXPECT_EQ(unsolved.size(), s.unsolved);
-  for (std::uint64_t u : s.unsolved_seeds) EXPECT_TRUE(unsolved.count(std::to_string(u)));
+  for (std::uint64_t u : s.unsolved_seeds) {
+    EXPECT_TRUE(unsolved.count(std::to_string(u)));
+    // Each unsolved instance is kept, readable by our loaders (and other planners').
+    const std::string stem = dir.path("out") + fmt::format("/unsolved/stress-{}", u);
+    const Grid g = read_map(stem + ".map");
+    EXPECT_EQ(read_scen(stem + ".scen").rows.size(),
+              static_cast<std::size_t>(std::stoull(t.rows[u - o.seed][t.column("n")])));
+    EXPECT_EQ(g.free_count(),
+              static_cast<std::size_t>(std::stoull(t.rows[u - o.seed][t.column("free_cells")])));
+  }
   EXPECT_TRUE(std::filesystem::exists(dir.path("out") + "/summary.md"));
 }
 
