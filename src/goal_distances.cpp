@@ -52,7 +52,7 @@ std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
     t.dist[goals_[i]] = 0;
     t.heap.push_back(static_cast<std::uint64_t>(goals_[i]));
   }
-  while (!t.settled[v] && !t.heap.empty()) {
+  while ((v < 0 || !t.settled[v]) && !t.heap.empty()) {  // v < 0: to the end
     std::pop_heap(t.heap.begin(), t.heap.end(), greater);
     const std::uint64_t top = t.heap.back();
     t.heap.pop_back();
@@ -70,10 +70,11 @@ std::uint32_t GoalDistances::get_weighted(std::size_t i, std::int32_t v) {
       std::push_heap(t.heap.begin(), t.heap.end(), greater);
     }
   }
-  return t.settled[v] ? t.dist[v] : kUnreachable;
+  return v >= 0 && t.settled[v] ? t.dist[v] : kUnreachable;
 }
 
 void GoalDistances::reset(std::size_t i) {
+  if (scratch_owner_ == i) scratch_owner_ = static_cast<std::size_t>(-1);
   Table& t = tables_[i];
   if (t.dist.empty()) return;
   --started_;
@@ -84,20 +85,18 @@ void GoalDistances::reset(std::size_t i) {
   t.settled.clear();
 }
 
-std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
-  if (v == goals_[i]) return 0;  // without a table: most robots only ever ask this
-  Table& t = tables_[i];
-  if (goal_penalty_ > 0) return get_weighted(i, v);
-  if (t.dist.empty()) {
-    ++started_;
-    t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
-    t.queue.reserve(static_cast<std::size_t>(moves_->size()));
-    t.dist[goals_[i]] = 0;
-    t.queue.push_back(goals_[i]);
-  }
-  if (t.dist[v] != kUnreachable) return t.dist[v];
-  // Go on with the backward BFS until v is labelled or everything reachable is.
-  while (t.head < t.queue.size()) {
+void GoalDistances::start(std::size_t i, Table& t) const {
+  t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
+  t.queue.clear();
+  t.queue.reserve(static_cast<std::size_t>(moves_->size()));
+  t.head = 0;
+  t.dist[goals_[i]] = 0;
+  t.queue.push_back(goals_[i]);
+}
+
+// Goes on with the backward BFS until `until` is labelled or everything reachable is.
+void GoalDistances::run_bfs(Table& t, std::int32_t until) const {
+  while (t.head < t.queue.size() && (until < 0 || t.dist[until] == kUnreachable)) {
     const std::int32_t u = t.queue[t.head++];
     const std::uint32_t d = t.dist[u] + 1;
     for (std::int32_t p : moves_->in(u)) {
@@ -105,9 +104,43 @@ std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
       t.dist[p] = d;
       t.queue.push_back(p);
     }
-    if (t.dist[v] != kUnreachable) return t.dist[v];
   }
-  return kUnreachable;
+}
+
+std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
+  if (v == goals_[i]) return 0;  // without a table: most robots only ever ask this
+  Table& t = tables_[i];
+  if (goal_penalty_ > 0) return get_weighted(i, v);
+  if (t.dist.empty()) {
+    ++started_;
+    start(i, t);
+  }
+  if (t.dist[v] == kUnreachable) run_bfs(t, v);
+  return t.dist[v];
+}
+
+std::span<const std::uint32_t> GoalDistances::table(std::size_t i) {
+  Table& t = tables_[i];
+  if (goal_penalty_ > 0) {  // kept whatever the bound (no user needs it bounded)
+    get_weighted(i, -1);
+    return t.dist;
+  }
+  if (!t.dist.empty()) {
+    run_bfs(t, -1);
+    return t.dist;
+  }
+  if (scratch_owner_ == i) return scratch_.dist;
+  const bool keep = max_bytes_ == 0 || bytes() + table_bytes() <= max_bytes_;
+  Table& into = keep ? t : scratch_;
+  if (keep) {
+    ++started_;
+  } else {
+    scratch_owner_ = i;
+  }
+  start(i, into);
+  run_bfs(into, -1);
+  if (keep) std::vector<std::int32_t>().swap(into.queue);  // a whole table needs no queue: half the memory
+  return into.dist;
 }
 
 }  // namespace tracs

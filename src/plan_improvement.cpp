@@ -29,45 +29,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// Each robot's distances to its goal, kept while they fit in a memory bound and recomputed
-// into a scratch table once they do not (a 10k fleet on a 143k-cell map would need 5.7 GB).
-class DistanceCache {
- public:
-  DistanceCache(const MoveTable& moves, std::vector<std::int32_t> goals)
-      : moves_(&moves), goals_(std::move(goals)), tables_(goals_.size()) {}
-  std::span<const std::uint32_t> get(std::size_t i) {
-    if (!tables_[i].empty()) return tables_[i];
-    const std::size_t bytes = static_cast<std::size_t>(moves_->size()) * sizeof(std::uint32_t);
-    std::vector<std::uint32_t>& t = held_ + bytes <= kBudgetBytes ? tables_[i] : scratch_;
-    if (&t == &tables_[i]) held_ += bytes;
-    fill(goals_[i], t);
-    return t;
-  }
-
- private:
-  static constexpr std::size_t kBudgetBytes = std::size_t{256} << 20;
-  void fill(std::int32_t goal, std::vector<std::uint32_t>& d) {
-    d.assign(static_cast<std::size_t>(moves_->size()), GoalDistances::kUnreachable);
-    queue_.clear();
-    queue_.push_back(goal);
-    d[static_cast<std::size_t>(goal)] = 0;
-    for (std::size_t h = 0; h < queue_.size(); ++h) {
-      const std::int32_t u = queue_[h];
-      for (std::int32_t p : moves_->in(u)) {
-        if (d[static_cast<std::size_t>(p)] != GoalDistances::kUnreachable) continue;
-        d[static_cast<std::size_t>(p)] = d[static_cast<std::size_t>(u)] + 1;
-        queue_.push_back(p);
-      }
-    }
-  }
-  const MoveTable* moves_;
-  std::vector<std::int32_t> goals_;
-  std::vector<std::vector<std::uint32_t>> tables_;
-  std::vector<std::uint32_t> scratch_;
-  std::vector<std::int32_t> queue_;
-  std::size_t held_ = 0;
-};
-
 class Lns {
  public:
   Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
@@ -79,7 +40,9 @@ class Lns {
         rng_(options.seed),
         occ_(moves.size()),
         search_(moves),
-        dist_(moves, dense_goals(moves, inst)) {}
+        dist_(moves, dense_goals(moves, inst)) {
+    dist_.set_memory_bound(kDistanceBytes);
+  }
 
   // Takes the plan in; false when it is not a solved plan on the graph's cells or the deadline
   // passed. The lower bounds start as Manhattan distances, each replaced by the distance along
@@ -91,6 +54,7 @@ class Lns {
     paths_.resize(n);
     lb_.resize(n);
     tabu_.assign(n, 0);
+    exact_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
       DensePath& p = paths_[i];
@@ -137,6 +101,8 @@ class Lns {
 
  private:
   static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
+  // Distance tables kept; past it each search fills one scratch table again.
+  static constexpr std::size_t kDistanceBytes = std::size_t{256} << 20;
   static constexpr double kMinWeight = 0.01;
 
   static std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
@@ -147,8 +113,9 @@ class Lns {
   std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
   // Robot r's distances to its goal, its lower bound made exact on the way.
   std::span<const std::uint32_t> distances(std::int32_t r) {
-    const auto d = dist_.get(static_cast<std::size_t>(r));
+    const auto d = dist_.table(static_cast<std::size_t>(r));
     lb_[r] = static_cast<std::int32_t>(d[static_cast<std::size_t>(paths_[r].front())]);
+    exact_[r] = 1;
     return d;
   }
 
@@ -260,7 +227,7 @@ class Lns {
   std::int64_t replan(std::vector<std::int32_t>& group) {
     std::int64_t old_sum = 0, lb_left = 0;
     for (std::int32_t r : group) {
-      distances(r);  // the exact bound, for the room below
+      if (!exact_[r]) distances(r);  // the exact bound, for the room below (once: it never changes)
       old_sum += finish(r);
       lb_left += lb_[r];
       occ_.remove(r, paths_[r]);
@@ -276,11 +243,16 @@ class Lns {
       const std::int64_t room = old_sum - 1 - new_sum - lb_left;
       const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
       bool found = false;
-      if (horizon >= lb_[r]) {
-        const SearchLimits limits{horizon, options_.max_expansions};
+      // When the old path still fits, only a shorter one is worth a search: the bound ends
+      // the searches that cannot beat it early (random-1, N = 1000: 1.5x the lower bound
+      // after 2.8-3.5 s instead of 5.2-5.9 s).
+      const bool old_fits = occ_.fits(paths_[r]);
+      const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
+      if (bound >= lb_[r]) {
+        const SearchLimits limits{bound, options_.max_expansions};
         found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       }
-      if (!found && occ_.fits(paths_[r])) {
+      if (!found && old_fits) {
         fresh_[done] = paths_[r];
         found = true;
       }
@@ -304,10 +276,10 @@ class Lns {
   Rng rng_;
   OccupancyTable occ_;
   SpaceTimeSearch search_;
-  DistanceCache dist_;
+  GoalDistances dist_;
   std::vector<DensePath> paths_, fresh_;
   std::vector<std::int32_t> lb_;
-  std::vector<std::uint8_t> tabu_, mark_;
+  std::vector<std::uint8_t> tabu_, exact_, mark_;
   std::array<double, 3> weights_{1, 1, 1};
 };
 

@@ -6,13 +6,6 @@
 namespace tracs::improve_detail {
 namespace {
 
-std::uint64_t mix(std::uint64_t k) {
-  k ^= k >> 33;
-  k *= 0xff51afd7ed558ccdULL;
-  k ^= k >> 33;
-  return k;
-}
-
 using Stays = std::vector<OccupancyTable::Stay>;
 constexpr std::size_t kIntervalsPerMove = 4;
 
@@ -26,36 +19,33 @@ std::int32_t interval_end(const Stays& s, std::size_t k) { return k == s.size() 
 }  // namespace
 
 std::int32_t& SpaceTimeSearch::node_at(std::int32_t v, std::int32_t interval) {
-  if (used_.size() * 2 >= slots_.size()) {  // grow, rehashing what is recorded
-    std::vector<Slot> kept;
-    kept.reserve(used_.size());
-    for (std::size_t s : used_) kept.push_back(slots_[s]);
-    slots_.assign(std::max<std::size_t>(1024, slots_.size() * 2), Slot{});
-    used_.clear();
-    const std::size_t mask = slots_.size() - 1;
-    for (const Slot& x : kept) {
-      std::size_t s = mix(x.key) & mask;
-      while (slots_[s].key != 0) s = (s + 1) & mask;
-      slots_[s] = x;
-      used_.push_back(s);
-    }
+  const auto c = static_cast<std::size_t>(v);
+  if (stamp_[c] != search_) {
+    stamp_[c] = search_;
+    head_[c] = -1;
   }
-  const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(interval)) << 32 |
-                             static_cast<std::uint32_t>(v)) +
-                            1;
-  const std::size_t mask = slots_.size() - 1;
-  std::size_t s = mix(key) & mask;
-  while (slots_[s].key != 0 && slots_[s].key != key) s = (s + 1) & mask;
-  if (slots_[s].key == 0) {
-    slots_[s] = Slot{key, -1};
-    used_.push_back(s);
+  std::int32_t e = head_[c];
+  while (e >= 0 && entries_[static_cast<std::size_t>(e)].interval != interval) {
+    e = entries_[static_cast<std::size_t>(e)].next;
   }
-  return slots_[s].node;
+  if (e < 0) {
+    e = static_cast<std::int32_t>(entries_.size());
+    entries_.push_back({interval, -1, head_[c]});
+    head_[c] = e;
+  }
+  return entries_[static_cast<std::size_t>(e)].node;
 }
 
 void SpaceTimeSearch::clear_nodes() {
-  for (std::size_t s : used_) slots_[s].key = 0;
-  used_.clear();
+  entries_.clear();
+  if (stamp_.empty()) {
+    stamp_.assign(static_cast<std::size_t>(moves_->size()), 0);
+    head_.assign(stamp_.size(), -1);
+  }
+  if (++search_ == 0) {  // wrapped: no stamp may match a past search
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    search_ = 1;
+  }
 }
 
 bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,

@@ -49,12 +49,15 @@ class SpaceTimeSearch {
   const MoveTable* moves_;
   std::vector<Node> nodes_;
   std::vector<Open> open_;  // a heap: lowest f first, then lowest h, then the later step
-  struct Slot {             // open addressing: key + 1 (0: empty) and its node
-    std::uint64_t key = 0;
-    std::int32_t node = -1;
+  // Per cell, a list of the intervals reached in this search (a search touches only a few of
+  // a cell's intervals): head_[v] is valid when stamp_[v] == search_.
+  struct Entry {
+    std::int32_t interval, node, next;
   };
-  std::vector<Slot> slots_;
-  std::vector<std::size_t> used_;
+  std::vector<Entry> entries_;
+  std::vector<std::int32_t> head_;
+  std::vector<std::uint32_t> stamp_;
+  std::uint32_t search_ = 0;
   std::size_t expanded_ = 0;
 };
 

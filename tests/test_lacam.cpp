@@ -63,6 +63,46 @@ TEST(GoalDistances, PenaltyPrefersTheWayRoundAnotherGoal) {
   EXPECT_EQ(penal.get(0, moves.id(at(grid, 1, 1))), 1u);  // leaving a goal costs nothing extra
 }
 
+TEST(GoalDistances, WholeTablesMatchTheLazyOnesWithinAndPastTheMemoryBound) {
+  Ring ring;
+  const MoveTable moves(ring.graph);
+  const std::size_t n = ring.cells.size();
+  std::vector<std::int32_t> goals;
+  for (std::size_t k = 0; k < 3; ++k) goals.push_back(moves.id(ring.cells[2 * k]));
+  GoalDistances lazy(moves, goals);
+  GoalDistances whole(moves, goals);
+  whole.set_memory_bound(whole.table_bytes());  // room for one table; the others use the scratch
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    const std::span<const std::uint32_t> t = whole.table(i);
+    ASSERT_EQ(t.size(), n);
+    for (std::size_t k = 0; k < n; ++k) {
+      EXPECT_EQ(t[static_cast<std::size_t>(moves.id(ring.cells[k]))], (n + 2 * i - k) % n) << i << " " << k;
+      EXPECT_EQ(t[static_cast<std::size_t>(moves.id(ring.cells[k]))], lazy.get(i, moves.id(ring.cells[k])));
+    }
+    EXPECT_EQ(whole.bytes(), whole.table_bytes());  // only robot 0's table is kept
+  }
+  EXPECT_EQ(whole.table(0)[static_cast<std::size_t>(moves.id(ring.cells[1]))], n - 1);  // kept
+  // A scratch table is the asked robot's, also when asked again in between.
+  EXPECT_EQ(whole.table(2)[static_cast<std::size_t>(moves.id(ring.cells[5]))], n - 1);
+  EXPECT_EQ(whole.table(1)[static_cast<std::size_t>(moves.id(ring.cells[3]))], n - 1);
+  EXPECT_EQ(whole.table(1)[static_cast<std::size_t>(moves.id(ring.cells[2]))], 0u);
+}
+
+TEST(GoalDistances, WholeTableWithAPenaltyAndAfterLazyQueries) {
+  const Grid grid = testutil::grid_from({"...", "...", "..."});
+  const RoutingGraph g = RoutingGraph::from_moves(grid, std::vector<std::uint8_t>(9, kAllMoves));
+  const MoveTable moves(g);
+  const std::vector<std::int32_t> goals = {moves.id(at(grid, 2, 1)), moves.id(at(grid, 1, 1))};
+  GoalDistances penal(moves, goals, 5);
+  EXPECT_EQ(penal.get(0, moves.id(at(grid, 1, 0))), 2u);  // a partly settled table first
+  const std::span<const std::uint32_t> t = penal.table(0);
+  EXPECT_EQ(t[static_cast<std::size_t>(moves.id(at(grid, 0, 1)))], 4u);
+  EXPECT_EQ(t[static_cast<std::size_t>(moves.id(at(grid, 1, 1)))], 1u);
+  GoalDistances plain(moves, goals);
+  EXPECT_EQ(plain.get(1, moves.id(at(grid, 0, 0))), 2u);
+  EXPECT_EQ(plain.table(1)[static_cast<std::size_t>(moves.id(at(grid, 2, 2)))], 2u);  // finished
+}
+
 // PIBT alone, one step at a time with fixed priorities (robot 0 first), for at most `steps`
 // steps: the step at which every robot stands on its goal, or -1. The steps made go through
 // check_plan (conflicts, allowed moves).

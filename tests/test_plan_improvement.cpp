@@ -184,7 +184,7 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
     EXPECT_GE(r.trace[i].first, r.trace[i - 1].first);
     EXPECT_LE(r.trace[i].second, r.trace[i - 1].second);
   }
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,214 (-9.0%)
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 170,041 (-10.7%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);

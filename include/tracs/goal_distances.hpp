@@ -49,6 +49,14 @@ class GoalDistances {
   // Cells with (*blocked)[v] != 0 are walls for tables started from now on (nullptr: none);
   // the mask must outlive this object. Used where parked robots are obstacles for good.
   void set_blocked(const std::vector<std::uint8_t>* blocked) { blocked_ = blocked; }
+  // Robot i's whole table, the search run to its end, for searches that read many cells
+  // (dist[v] == kUnreachable: no way). Valid until the next call for another robot when the
+  // tables are past the memory bound.
+  std::span<const std::uint32_t> table(std::size_t i);
+  // Tables that table() starts past `bytes` in all are not kept: one scratch table is filled
+  // again per call (0, the default: no bound; with a goal penalty every table is kept). A 10k fleet on a
+  // 143k-cell map would need 5.7 GB.
+  void set_memory_bound(std::size_t bytes) { max_bytes_ = bytes; }
   // Drops robot i's table; the next get(i, .) starts it again (after the mask changed).
   void reset(std::size_t i);
   // Bytes of one robot's table once started (distances, and the settled flags with a penalty).
@@ -67,6 +75,8 @@ class GoalDistances {
     std::vector<std::uint8_t> settled;
   };
   std::uint32_t get_weighted(std::size_t i, std::int32_t v);
+  void start(std::size_t i, Table& t) const;
+  void run_bfs(Table& t, std::int32_t until) const;  // until < 0: to the end
 
   const MoveTable* moves_;
   std::vector<std::int32_t> goals_;
@@ -77,6 +87,9 @@ class GoalDistances {
   const std::vector<std::uint8_t>* blocked_ = nullptr;
   std::vector<Table> tables_;
   std::size_t started_ = 0;
+  std::size_t max_bytes_ = 0;
+  Table scratch_;  // table() past the memory bound
+  std::size_t scratch_owner_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace tracs
