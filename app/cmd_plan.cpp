@@ -236,6 +236,11 @@ void add_plan_command(CLI::App& app, Runner& run) {
   cmd->add_option("--improve-seed", args->options.improvement.seed, "seed of --improve's random choices")
       ->check(unsigned_integer())
       ->capture_default_str();
+  cmd->add_option(
+         "--improve-threads", args->options.improvement.threads,
+         "searchers of --improve replanning at once, in rounds (the same plan for a seed and a count)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
   cmd->callback([args, &run, improve, improve_it] {

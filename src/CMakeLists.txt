@@ -21,6 +21,7 @@ add_library(tracs
   lacam_finish.cpp
   lane_corners.cpp
   lanes.cpp
+  lns.cpp
   local_access.cpp
   map_io.cpp
   occupancy_table.cpp

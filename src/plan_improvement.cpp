@@ -2,286 +2,151 @@
 #include "tracs/plan_improvement.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <barrier>
 #include <chrono>
-#include <cstdlib>
-#include <optional>
-#include <span>
+#include <memory>
+#include <thread>
 
-#include "occupancy_table.hpp"
-#include "space_time_search.hpp"
-#include "tracs/goal_distances.hpp"
-#include "tracs/rng.hpp"
+#include "lns.hpp"
 
 namespace tracs {
 namespace {
 
+using improve_detail::Choice;
 using improve_detail::DensePath;
 using improve_detail::kForever;
-using improve_detail::OccupancyTable;
-using improve_detail::SearchLimits;
-using improve_detail::SpaceTimeSearch;
+using improve_detail::Lns;
 using Clock = std::chrono::steady_clock;
 
-enum Rule : std::size_t { kDelayed = 0, kArea = 1, kRandom = 2 };
 constexpr double kTraceMs = 50;  // the anytime profile's spacing
+// Distance tables kept (shared out among the searchers); past it each search fills one
+// scratch table again.
+constexpr std::size_t kDistanceBytes = std::size_t{256} << 20;
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-class Lns {
- public:
-  Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
-      std::int32_t horizon)
-      : grid_(grid),
-        moves_(moves),
-        options_(options),
-        horizon_(horizon),
-        rng_(options.seed),
-        occ_(moves.size()),
-        search_(moves),
-        dist_(moves, dense_goals(moves, inst)) {
-    dist_.set_memory_bound(kDistanceBytes);
-  }
-
-  // Takes the plan in; false when it is not a solved plan on the graph's cells or the deadline
-  // passed. The lower bounds start as Manhattan distances, each replaced by the distance along
-  // the allowed moves once that robot's table is made: a BFS for every robot up front would
-  // cost seconds on the largest presets (20,000 robots, 143k cells).
-  bool load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
-    const std::size_t n = inst.size();
-    if (paths.size() != n) return false;
-    paths_.resize(n);
-    lb_.resize(n);
-    tabu_.assign(n, 0);
-    exact_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
-      DensePath& p = paths_[i];
-      for (Cell c : paths[i]) {
-        if (!grid_.is_free(c) || moves_.id(c) < 0) return false;
-        p.push_back(moves_.id(c));
-      }
-      if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
-      while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
-      const Point s = grid_.point(inst.starts[i]), g = grid_.point(inst.goals[i]);
-      lb_[i] = std::abs(s.x - g.x) + std::abs(s.y - g.y);
+// When to stop: after the iterations, at the budget, or at the deadline of `stop`.
+struct Limits {
+  const ImproveOptions& options;
+  const Termination* stop;
+  bool timed;  // by the budget, which ends at `until`
+  Clock::time_point until;
+  bool reached(ImproveReport& report) const {
+    if (!timed && options.iterations == 0) return true;
+    if (options.iterations > 0 && report.iterations >= options.iterations) return true;
+    if (stop != nullptr && stop->time_up()) {
+      report.cut_short = true;
+      return true;
     }
-    for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
-    return true;
+    return timed && Clock::now() >= until;
   }
-
-  std::int64_t flowtime() const {
-    std::int64_t s = 0;
-    for (const auto& p : paths_) s += static_cast<std::int64_t>(p.size()) - 1;
-    return s;
-  }
-
-  // One neighbourhood, replanned; true when it was kept.
-  bool iterate(ImproveReport& report) {
-    const Rule rule = pick_rule();
-    std::vector<std::int32_t> group = neighbourhood(rule);
-    if (group.size() < 2) group = random_group();
-    const std::int64_t gain = replan(group);
-    // Kept above a floor, so that a rule that has not gained for long is still tried.
-    weights_[rule] =
-        std::max(kMinWeight, (1 - kReaction) * weights_[rule] +
-                                 kReaction * static_cast<double>(gain) / static_cast<double>(group.size()));
-    if (gain > 0) ++report.accepted_by[rule];
-    return gain > 0;
-  }
-
-  std::vector<std::vector<Cell>> paths() const {
-    std::vector<std::vector<Cell>> out(paths_.size());
-    for (std::size_t i = 0; i < paths_.size(); ++i) {
-      for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
-    }
-    return out;
-  }
-
- private:
-  static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
-  // Distance tables kept; past it each search fills one scratch table again.
-  static constexpr std::size_t kDistanceBytes = std::size_t{256} << 20;
-  static constexpr double kMinWeight = 0.01;
-
-  static std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
-    std::vector<std::int32_t> g;
-    for (Cell c : inst.goals) g.push_back(moves.id(c));
-    return g;
-  }
-  std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
-  // Robot r's distances to its goal, its lower bound made exact on the way.
-  std::span<const std::uint32_t> distances(std::int32_t r) {
-    const auto d = dist_.table(static_cast<std::size_t>(r));
-    lb_[r] = static_cast<std::int32_t>(d[static_cast<std::size_t>(paths_[r].front())]);
-    exact_[r] = 1;
-    return d;
-  }
-
-  Rule pick_rule() {
-    const double total = weights_[0] + weights_[1] + weights_[2];
-    double x = rng_.uniform() * total;
-    for (std::size_t r = 0; r < 2; ++r) {
-      if (x < weights_[r]) return static_cast<Rule>(r);
-      x -= weights_[r];
-    }
-    return kRandom;
-  }
-
-  std::vector<std::int32_t> neighbourhood(Rule rule) {
-    if (rule == kDelayed) return delayed_group();
-    if (rule == kArea) return area_group();
-    return random_group();
-  }
-
-  // Adds r to the group unless it is there or the group is full.
-  bool add(std::vector<std::int32_t>& group, std::int32_t r) const {
-    if (group.size() >= options_.neighborhood) return false;
-    if (std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
-    return true;
-  }
-
-  // The most delayed robot not tried lately, the robots that cross its goal last, then those
-  // standing on its shortest route when it would pass.
-  std::vector<std::int32_t> delayed_group() {
-    std::int32_t a = -1;
-    for (std::int32_t i = 0; i < static_cast<std::int32_t>(paths_.size()); ++i) {
-      if (tabu_[i] || finish(i) <= lb_[i]) continue;
-      if (a < 0 || finish(i) - lb_[i] > finish(a) - lb_[a]) a = i;
-    }
-    if (a < 0) {  // every robot tried (or none delayed): start over
-      std::fill(tabu_.begin(), tabu_.end(), 0);
-      return {};
-    }
-    tabu_[a] = 1;
-    const auto dist = distances(a);
-    std::vector<std::int32_t> group{a};
-    const DensePath& pa = paths_[a];
-    std::vector<OccupancyTable::Stay> crossing;
-    for (const auto& s : occ_.stays(pa.back())) {
-      if (s.robot != a && s.last >= lb_[a]) crossing.push_back(s);
-    }
-    std::sort(crossing.begin(), crossing.end(), [](const auto& x, const auto& y) { return x.last > y.last; });
-    for (const auto& s : crossing) {
-      if (group.size() * 2 > options_.neighborhood) break;
-      add(group, s.robot);
-    }
-    std::int32_t v = pa.front();
-    for (std::int32_t t = 0; group.size() < options_.neighborhood; ++t) {
-      const std::int32_t o = occ_.occupant(v, t);
-      if (o >= 0 && o != a) add(group, o);
-      if (dist[static_cast<std::size_t>(v)] == 0) break;
-      std::int32_t next = -1, ties = 0;
-      for (std::int32_t w : moves_.out(v)) {  // a shortest next cell, ties at random
-        if (dist[static_cast<std::size_t>(w)] + 1 != dist[static_cast<std::size_t>(v)]) continue;
-        if (rng_.below(static_cast<std::uint64_t>(++ties)) == 0) next = w;
-      }
-      v = next;
-    }
-    for (const auto& s : crossing) add(group, s.robot);
-    return group;
-  }
-
-  // Robots near one place and time: a random robot's cell at a random step, and the cells
-  // around it (breadth first), taking whoever stands there within a few steps of that time.
-  std::vector<std::int32_t> area_group() {
-    const auto r = static_cast<std::int32_t>(rng_.below(paths_.size()));
-    const DensePath& p = paths_[r];
-    const auto t0 = static_cast<std::int32_t>(rng_.below(p.size()));
-    constexpr std::int32_t kWindow = 8;
-    std::vector<std::int32_t> group{r}, cells{p[static_cast<std::size_t>(t0)]};
-    std::vector<std::uint8_t>& mark = mark_;  // all 0 between calls
-    mark.resize(static_cast<std::size_t>(moves_.size()), 0);
-    mark[static_cast<std::size_t>(cells[0])] = 1;
-    for (std::size_t h = 0; h < cells.size() && h < 256 && group.size() < options_.neighborhood; ++h) {
-      for (const auto& s : occ_.stays(cells[h])) {
-        if (s.first <= t0 + kWindow && s.last >= t0 - kWindow) add(group, s.robot);
-      }
-      for (auto span : {moves_.out(cells[h]), moves_.in(cells[h])}) {
-        for (std::int32_t w : span) {
-          if (!mark[static_cast<std::size_t>(w)]) {
-            mark[static_cast<std::size_t>(w)] = 1;
-            cells.push_back(w);
-          }
-        }
-      }
-    }
-    for (std::int32_t c : cells) mark[static_cast<std::size_t>(c)] = 0;
-    return group;
-  }
-
-  std::vector<std::int32_t> random_group() {
-    std::vector<std::int32_t> group;
-    const std::size_t n = paths_.size();
-    for (std::size_t tries = 0; group.size() < std::min(n, options_.neighborhood) && tries < 8 * n + 64;
-         ++tries) {
-      add(group, static_cast<std::int32_t>(rng_.below(n)));
-    }
-    return group;
-  }
-
-  // Replans the group in a random order; keeps the new paths when their sum is lower and
-  // returns the gain (0 when the old paths stay). A robot whose search fails keeps its old
-  // path when that still fits among the new ones, so one hard robot does not waste the rest.
-  std::int64_t replan(std::vector<std::int32_t>& group) {
-    std::int64_t old_sum = 0, lb_left = 0;
-    for (std::int32_t r : group) {
-      if (!exact_[r]) distances(r);  // the exact bound, for the room below (once: it never changes)
-      old_sum += finish(r);
-      lb_left += lb_[r];
-      occ_.remove(r, paths_[r]);
-    }
-    rng_.shuffle(group);
-    fresh_.assign(group.size(), {});
-    std::int64_t new_sum = 0;
-    std::size_t done = 0;
-    for (; done < group.size(); ++done) {
-      const std::int32_t r = group[done];
-      lb_left -= lb_[r];
-      // The sum must end below old_sum, and every robot after this one needs its bound.
-      const std::int64_t room = old_sum - 1 - new_sum - lb_left;
-      const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
-      bool found = false;
-      // When the old path still fits, only a shorter one is worth a search: the bound ends
-      // the searches that cannot beat it early (random-1, N = 1000: 1.5x the lower bound
-      // after 2.8-3.5 s instead of 5.2-5.9 s).
-      const bool old_fits = occ_.fits(paths_[r]);
-      const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
-      if (bound >= lb_[r]) {
-        const SearchLimits limits{bound, options_.max_expansions};
-        found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
-      }
-      if (!found && old_fits) {
-        fresh_[done] = paths_[r];
-        found = true;
-      }
-      if (!found) break;
-      occ_.add(r, fresh_[done]);
-      new_sum += static_cast<std::int64_t>(fresh_[done].size()) - 1;
-    }
-    const bool keep = done == group.size() && new_sum < old_sum;
-    for (std::size_t k = 0; k < done; ++k) occ_.remove(group[k], fresh_[k]);
-    for (std::size_t k = 0; k < group.size(); ++k) {
-      if (keep) paths_[group[k]] = std::move(fresh_[k]);
-      occ_.add(group[k], paths_[group[k]]);
-    }
-    return keep ? old_sum - new_sum : 0;
-  }
-
-  const Grid& grid_;
-  const MoveTable& moves_;
-  const ImproveOptions& options_;
-  std::int32_t horizon_;
-  Rng rng_;
-  OccupancyTable occ_;
-  SpaceTimeSearch search_;
-  GoalDistances dist_;
-  std::vector<DensePath> paths_, fresh_;
-  std::vector<std::int32_t> lb_;
-  std::vector<std::uint8_t> tabu_, exact_, mark_;
-  std::array<double, 3> weights_{1, 1, 1};
 };
+
+void note_gain(Clock::time_point t0, std::int64_t flowtime, ImproveReport& report) {
+  ++report.accepted;
+  const double at = since(t0);
+  if (at >= report.trace.back().first + kTraceMs) report.trace.emplace_back(at, flowtime);
+}
+
+void run_serial(Lns& lns, const Limits& limits, Clock::time_point t0, ImproveReport& report) {
+  while (!limits.reached(report)) {
+    ++report.iterations;
+    if (lns.iterate(report)) note_gain(t0, lns.flowtime(), report);
+  }
+}
+
+// Rounds of several searchers, each on its own copy of the plan: the first chooses one
+// neighbourhood per searcher (no robot in two), all replan at once, then the first takes the
+// others' gains in, in order, where their paths still fit, and every copy ends the round with
+// the same plan. Deterministic for a seed and a number of threads when bounded by iterations.
+struct Proposal {
+  std::vector<std::int32_t> group;
+  std::vector<DensePath> old;
+  Choice choice;
+  std::int64_t gain = 0;
+  std::size_t expanded = 0;
+  bool kept = false;
+};
+
+void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& props, std::size_t used,
+                  Clock::time_point t0, ImproveReport& report) {
+  Lns& master = *w[0];
+  std::vector<DensePath> fresh;
+  for (std::size_t j = 0; j < used; ++j) {
+    Proposal& p = props[j];
+    if (p.group.empty()) continue;  // every robot was taken this round (tiny fleets)
+    ++report.iterations;
+    if (j == 0 || p.gain <= 0) {
+      p.kept = p.gain > 0;  // the first searcher's copy is the plan
+    } else {
+      fresh.clear();
+      for (std::int32_t r : p.group) fresh.push_back(w[j]->path(r));
+      p.kept = master.try_commit(p.group, fresh);
+    }
+    master.learn(p.choice, p.kept ? p.gain : 0, p.group.size(), p.expanded);
+    if (p.kept) {
+      ++report.accepted_by[p.choice.rule];
+      note_gain(t0, master.flowtime(), report);
+    }
+  }
+  for (std::size_t j = 1; j < w.size(); ++j) {  // the same plan in every copy
+    if (j < used && props[j].gain > 0 && !props[j].kept) {
+      for (std::size_t k = 0; k < props[j].group.size(); ++k)
+        w[j]->set_path(props[j].group[k], props[j].old[k]);
+    }
+    for (std::size_t i = 0; i < used; ++i) {
+      if (i == j || !props[i].kept) continue;
+      for (std::int32_t r : props[i].group) w[j]->set_path(r, master.path(r));
+    }
+  }
+}
+
+void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const Limits& limits,
+                Clock::time_point t0, ImproveReport& report) {
+  const std::size_t n = w.size();
+  std::vector<Proposal> props(n);
+  std::vector<std::uint8_t> taken(robots, 0);
+  std::atomic<bool> done{false};
+  std::barrier sync(static_cast<std::ptrdiff_t>(n));
+  const auto work = [&](std::size_t j) {
+    Proposal& p = props[j];
+    if (p.group.empty()) return;
+    p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
+    p.expanded = w[j]->last_expanded();
+  };
+  std::vector<std::jthread> helpers;
+  for (std::size_t j = 1; j < n; ++j) {
+    helpers.emplace_back([&, j] {
+      for (;;) {
+        sync.arrive_and_wait();  // a round begins, or the phase ends
+        if (done.load()) return;
+        work(j);
+        sync.arrive_and_wait();
+      }
+    });
+  }
+  while (!limits.reached(report)) {
+    std::size_t used = n;
+    if (limits.options.iterations > 0) used = std::min(n, limits.options.iterations - report.iterations);
+    for (std::size_t j = 0; j < n; ++j) {
+      props[j].group.clear();
+      props[j].gain = 0;
+      if (j < used) props[j].group = w[0]->choose(props[j].choice, &taken);
+    }
+    for (std::size_t j = 0; j < used; ++j) {
+      for (std::int32_t r : props[j].group) taken[static_cast<std::size_t>(r)] = 0;
+    }
+    sync.arrive_and_wait();
+    work(0);
+    sync.arrive_and_wait();
+    commit_round(w, props, used, t0, report);
+  }
+  done.store(true);
+  sync.arrive_and_wait();  // the helpers see `done` and return
+}
 
 }  // namespace
 
@@ -295,34 +160,30 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   if (stop != nullptr && stop->max_steps() > 0) {
     horizon = static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), horizon));
   }
-  Lns lns(graph.grid(), moves, inst, options, horizon);
-  if (!lns.load(paths, inst, stop)) {
-    report.cut_short = stop != nullptr && stop->time_up();
-    report.ms = since(t0);
-    return report;
+  const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
+  std::vector<std::unique_ptr<Lns>> lns;
+  for (std::size_t j = 0; j < threads; ++j) {
+    // The first searcher draws from the seed itself: one thread gives the plans it always did.
+    lns.push_back(std::make_unique<Lns>(graph.grid(), moves, inst, options, horizon,
+                                        options.seed + j * 0x9E3779B97F4A7C15ULL, kDistanceBytes / threads));
+    if (!lns.back()->load(paths, inst, stop)) {
+      report.cut_short = stop != nullptr && stop->time_up();
+      report.ms = since(t0);
+      return report;
+    }
   }
-  report.flowtime_before = report.flowtime_after = lns.flowtime();
+  report.flowtime_before = report.flowtime_after = lns[0]->flowtime();
   report.trace.emplace_back(since(t0), report.flowtime_before);
-  const std::optional<Clock::time_point> budget =
-      options.time_s > 0 ? std::optional(t0 + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(options.time_s)))
-                         : std::nullopt;
-  while (budget || options.iterations > 0) {
-    if (options.iterations > 0 && report.iterations >= options.iterations) break;
-    if (stop != nullptr && stop->time_up()) {
-      report.cut_short = true;
-      break;
-    }
-    if (budget && Clock::now() >= *budget) break;
-    ++report.iterations;
-    if (lns.iterate(report)) {
-      ++report.accepted;
-      const double at = since(t0);
-      if (at >= report.trace.back().first + kTraceMs) report.trace.emplace_back(at, lns.flowtime());
-    }
+  const Limits limits{options, stop, options.time_s > 0,
+                      t0 + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(std::max(0.0, options.time_s)))};
+  if (threads == 1) {
+    run_serial(*lns[0], limits, t0, report);
+  } else {
+    run_rounds(lns, inst.size(), limits, t0, report);
   }
-  report.flowtime_after = lns.flowtime();
-  if (report.accepted > 0) paths = lns.paths();
+  report.flowtime_after = lns[0]->flowtime();
+  if (report.accepted > 0) paths = lns[0]->paths();
   report.ms = since(t0);
   report.trace.emplace_back(report.ms, report.flowtime_after);
   return report;

@@ -184,6 +184,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"improve_neighborhood", o.improvement.neighborhood},
           {"improve_max_expansions", o.improvement.max_expansions},
           {"improve_seed", o.improvement.seed},
+          {"improve_threads", o.improvement.threads},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

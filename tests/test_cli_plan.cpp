@@ -49,14 +49,16 @@ TEST(CliPlan, ReorderIsRecordedAndItsPlanValidates) {
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-improve");
   const std::string js = dir.path("p.json");
-  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen +
-                               " -N 400 --improve-iterations 40 --improve-seed 3 --json " + js);
+  const auto r =
+      test::run_cli("plan --map " + kMap + " --scen " + kScen +
+                    " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --json " + js);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("_of_40_kept"), std::string::npos) << r.output;
   std::ifstream in(js);
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_TRUE(j["params"]["improve"].get<bool>());
   EXPECT_EQ(j["params"]["improve_seed"].get<int>(), 3);
+  EXPECT_EQ(j["params"]["improve_threads"].get<int>(), 2);
   EXPECT_EQ(j["params"]["improve_s"].get<double>(), 0.0);  // iterations alone: no time bound
   const auto& m = j["metrics"]["improve"];
   EXPECT_TRUE(m["used"].get<bool>());
@@ -76,6 +78,7 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_TRUE(j2["metrics"]["validated"].get<bool>());
   // A time budget must be positive.
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 0").code, 2);
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-threads 0").code, 2);
 }
 
 TEST(CliPlan, VanishWritesJsonThatValidates) {

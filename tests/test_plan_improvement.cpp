@@ -184,7 +184,7 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
     EXPECT_GE(r.trace[i].first, r.trace[i - 1].first);
     EXPECT_LE(r.trace[i].second, r.trace[i - 1].second);
   }
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 170,041 (-10.7%)
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 170,538 (-10.4%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
@@ -192,6 +192,58 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   const PlanResult other = solve(bg, inst, opt);
   testutil::expect_valid_plan(bg.graph, inst, other.solution);
   EXPECT_NE(other.solution.paths, res.solution.paths);
+}
+
+TEST(PlanImprovement, ParallelRoundsKeepThePlanValidAndTheSameForASeed) {
+  // Two searchers at once on the staged dense fleet: every round's gains are taken in only
+  // where they still fit, so the plan stays valid; bounded by iterations, the same plan again.
+  const testutil::DenseFleet fleet = testutil::dense_fleet();
+  const auto& [inst, bg] = fleet.data;
+  const PlanResult& plain = fleet.plain;
+  ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
+  PlanOptions opt = fleet.options;
+  opt.improve = true;
+  opt.improvement = iterations(300);
+  opt.improvement.threads = 2;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const ImproveReport& r = res.metrics.improve;
+  EXPECT_EQ(r.iterations, 300U);
+  EXPECT_EQ(r.accepted, r.accepted_by[0] + r.accepted_by[1] + r.accepted_by[2]);
+  EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
+  EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,178 (-9.1%)
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(bg.graph, inst, res.solution);
+  EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
+  // The rounds replan other neighbourhoods than the single searcher does.
+  opt.improvement.threads = 1;
+  EXPECT_NE(solve(bg, inst, opt).solution.paths, res.solution.paths);
+}
+
+TEST(PlanImprovement, ParallelRoundsOnASmallPlanTakeOnlyGainsThatFit) {
+  // Three robots through one corridor cell on a grid open in every direction, four searchers:
+  // neighbourhoods of two overlap in every round, so most proposals must be cut down to
+  // disjoint ones or refused; what is kept is valid and never worse.
+  const Grid grid = testutil::grid_from({".....", ".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  std::vector<std::vector<Cell>> paths = {
+      {at(grid, 0, 1), at(grid, 0, 1), at(grid, 0, 1), at(grid, 1, 1), at(grid, 2, 1), at(grid, 3, 1),
+       at(grid, 4, 1)},
+      {at(grid, 2, 0), at(grid, 2, 0), at(grid, 2, 0), at(grid, 2, 0), at(grid, 2, 0), at(grid, 2, 1),
+       at(grid, 2, 2)},
+      {at(grid, 4, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0),
+       at(grid, 4, 0)},
+  };
+  expect_valid(g, paths);
+  ImproveOptions o = iterations(40);
+  o.neighborhood = 2;
+  o.threads = 4;
+  const ImproveReport r = improve_plan(g, instance_of(paths), paths, o);
+  EXPECT_EQ(r.iterations, 40U);
+  EXPECT_EQ(r.flowtime_before, 6 + 6 + 6);
+  EXPECT_EQ(r.flowtime_after, 4 + 2 + 0);  // every robot straight to its goal
+  expect_valid(g, paths);
 }
 
 }  // namespace

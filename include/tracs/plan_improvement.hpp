@@ -9,7 +9,7 @@
 // robots in its way (its goal crossed late, its shortest route occupied), robots passing one
 // area of the map, and robots at random. Moves follow the routing graph's allowed moves.
 //
-// Deterministic for a seed when bounded by iterations rather than time.
+// Deterministic for a seed (and a number of threads) when bounded by iterations rather than time.
 #pragma once
 
 #include <array>
@@ -32,6 +32,9 @@ struct ImproveOptions {
   // random-1, 5 s: 1.47x the lower bound with 2,500 or 5,000, 1.56x with 10,000).
   std::size_t max_expansions = 5000;
   std::uint64_t seed = 0;
+  // Searchers replanning at once, in rounds: each round one neighbourhood per searcher, the
+  // gains taken in order where they still fit (1: the plain loop).
+  std::size_t threads = 1;
 };
 
 struct ImproveReport {

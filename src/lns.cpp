@@ -1,0 +1,296 @@
+// The large neighbourhood search's searcher (lns.hpp).
+#include "lns.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace tracs::improve_detail {
+namespace {
+
+std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
+  std::vector<std::int32_t> g;
+  for (Cell c : inst.goals) g.push_back(moves.id(c));
+  return g;
+}
+
+}  // namespace
+
+Lns::Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
+         std::int32_t horizon, std::uint64_t seed, std::size_t distance_bytes)
+    : grid_(grid),
+      moves_(moves),
+      options_(options),
+      horizon_(horizon),
+      rng_(seed),
+      occ_(moves.size()),
+      search_(moves),
+      dist_(moves, dense_goals(moves, inst)) {
+  dist_.set_memory_bound(distance_bytes);
+}
+
+// The lower bounds start as Manhattan distances, each replaced by the distance along
+// the allowed moves once that robot's table is made: a BFS for every robot up front would
+// cost seconds on the largest presets (20,000 robots, 143k cells).
+bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
+  const std::size_t n = inst.size();
+  if (paths.size() != n) return false;
+  paths_.resize(n);
+  lb_.resize(n);
+  tabu_.assign(n, 0);
+  exact_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
+    DensePath& p = paths_[i];
+    for (Cell c : paths[i]) {
+      if (!grid_.is_free(c) || moves_.id(c) < 0) return false;
+      p.push_back(moves_.id(c));
+    }
+    if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
+    while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
+    const Point s = grid_.point(inst.starts[i]), g = grid_.point(inst.goals[i]);
+    lb_[i] = std::abs(s.x - g.x) + std::abs(s.y - g.y);
+  }
+  for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
+  return true;
+}
+
+std::int64_t Lns::flowtime() const {
+  std::int64_t s = 0;
+  for (const auto& p : paths_) s += static_cast<std::int64_t>(p.size()) - 1;
+  return s;
+}
+
+std::vector<std::vector<Cell>> Lns::paths() const {
+  std::vector<std::vector<Cell>> out(paths_.size());
+  for (std::size_t i = 0; i < paths_.size(); ++i) {
+    for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
+  }
+  return out;
+}
+
+bool Lns::iterate(ImproveReport& report) {
+  Choice choice;
+  std::vector<std::int32_t> group = choose(choice, nullptr);
+  const std::int64_t gain = replan(group, nullptr, choice.shorter_only);
+  learn(choice, gain, group.size(), last_expanded_);
+  if (gain > 0) ++report.accepted_by[choice.rule];
+  return gain > 0;
+}
+
+std::vector<std::int32_t> Lns::choose(Choice& choice, std::vector<std::uint8_t>* taken) {
+  taken_ = taken;
+  choice.rule = pick_rule();
+  std::vector<std::int32_t> group = neighbourhood(choice.rule);
+  if (group.size() < 2) group = random_group();
+  choice.shorter_only = rng_.uniform() * (mode_weights_[0] + mode_weights_[1]) < mode_weights_[0];
+  if (taken != nullptr) {
+    for (std::int32_t r : group) (*taken)[static_cast<std::size_t>(r)] = 1;
+  }
+  taken_ = nullptr;
+  return group;
+}
+
+void Lns::learn(const Choice& choice, std::int64_t gain, std::size_t group_size, std::size_t expanded) {
+  // Kept above a floor, so that a rule that has not gained for long is still tried.
+  const auto follow = [](double& w, double reward) {
+    w = std::max(kMinWeight, (1 - kReaction) * w + kReaction * reward);
+  };
+  follow(weights_[choice.rule], static_cast<double>(gain) / static_cast<double>(group_size));
+  // Gain per thousand states: the states are the cost (and, unlike time, the same on any host).
+  follow(mode_weights_[choice.shorter_only ? 0 : 1],
+         1000.0 * static_cast<double>(gain) / static_cast<double>(expanded + 100));
+}
+
+void Lns::set_path(std::int32_t r, const DensePath& path) {
+  occ_.remove(r, paths_[static_cast<std::size_t>(r)]);
+  paths_[static_cast<std::size_t>(r)] = path;
+  occ_.add(r, paths_[static_cast<std::size_t>(r)]);
+}
+
+bool Lns::try_commit(std::span<const std::int32_t> group, std::span<const DensePath> fresh) {
+  std::int64_t old_sum = 0, new_sum = 0;
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    old_sum += finish(group[k]);
+    new_sum += static_cast<std::int64_t>(fresh[k].size()) - 1;
+  }
+  if (new_sum >= old_sum) return false;
+  for (std::int32_t r : group) occ_.remove(r, paths_[static_cast<std::size_t>(r)]);
+  std::size_t k = 0;
+  for (; k < group.size() && occ_.fits(fresh[k]); ++k) occ_.add(group[k], fresh[k]);
+  const bool fit = k == group.size();
+  for (std::size_t j = 0; j < group.size(); ++j) {
+    if (fit) {
+      paths_[static_cast<std::size_t>(group[j])] = fresh[j];
+    } else if (j < k) {
+      occ_.remove(group[j], fresh[j]);
+    }
+  }
+  if (!fit) {
+    for (std::int32_t r : group) occ_.add(r, paths_[static_cast<std::size_t>(r)]);
+  }
+  return fit;
+}
+
+std::span<const std::uint32_t> Lns::distances(std::int32_t r) {
+  const auto d = dist_.table(static_cast<std::size_t>(r));
+  lb_[r] = static_cast<std::int32_t>(d[static_cast<std::size_t>(paths_[r].front())]);
+  exact_[r] = 1;
+  return d;
+}
+
+Rule Lns::pick_rule() {
+  const double total = weights_[0] + weights_[1] + weights_[2];
+  double x = rng_.uniform() * total;
+  for (std::size_t r = 0; r < 2; ++r) {
+    if (x < weights_[r]) return static_cast<Rule>(r);
+    x -= weights_[r];
+  }
+  return kRandom;
+}
+
+std::vector<std::int32_t> Lns::neighbourhood(Rule rule) {
+  if (rule == kDelayed) return delayed_group();
+  if (rule == kArea) return area_group();
+  return random_group();
+}
+
+bool Lns::add(std::vector<std::int32_t>& group, std::int32_t r) const {
+  if (group.size() >= options_.neighborhood) return false;
+  if (!taken(r) && std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
+  return true;
+}
+
+// The most delayed robot not tried lately, the robots that cross its goal last, then those
+// standing on its shortest route when it would pass.
+std::vector<std::int32_t> Lns::delayed_group() {
+  std::int32_t a = -1;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(paths_.size()); ++i) {
+    if (tabu_[i] || taken(i) || finish(i) <= lb_[i]) continue;
+    if (a < 0 || finish(i) - lb_[i] > finish(a) - lb_[a]) a = i;
+  }
+  if (a < 0) {  // every robot tried (or none delayed): start over
+    std::fill(tabu_.begin(), tabu_.end(), 0);
+    return {};
+  }
+  tabu_[a] = 1;
+  const auto dist = distances(a);
+  std::vector<std::int32_t> group{a};
+  const DensePath& pa = paths_[a];
+  std::vector<OccupancyTable::Stay> crossing;
+  for (const auto& s : occ_.stays(pa.back())) {
+    if (s.robot != a && s.last >= lb_[a]) crossing.push_back(s);
+  }
+  std::sort(crossing.begin(), crossing.end(), [](const auto& x, const auto& y) { return x.last > y.last; });
+  for (const auto& s : crossing) {
+    if (group.size() * 2 > options_.neighborhood) break;
+    add(group, s.robot);
+  }
+  std::int32_t v = pa.front();
+  for (std::int32_t t = 0; group.size() < options_.neighborhood; ++t) {
+    const std::int32_t o = occ_.occupant(v, t);
+    if (o >= 0 && o != a) add(group, o);
+    if (dist[static_cast<std::size_t>(v)] == 0) break;
+    std::int32_t next = -1, ties = 0;
+    for (std::int32_t w : moves_.out(v)) {  // a shortest next cell, ties at random
+      if (dist[static_cast<std::size_t>(w)] + 1 != dist[static_cast<std::size_t>(v)]) continue;
+      if (rng_.below(static_cast<std::uint64_t>(++ties)) == 0) next = w;
+    }
+    v = next;
+  }
+  for (const auto& s : crossing) add(group, s.robot);
+  return group;
+}
+
+// Robots near one place and time: a random robot's cell at a random step, and the cells
+// around it (breadth first), taking whoever stands there within a few steps of that time.
+std::vector<std::int32_t> Lns::area_group() {
+  const auto r = static_cast<std::int32_t>(rng_.below(paths_.size()));
+  const DensePath& p = paths_[r];
+  const auto t0 = static_cast<std::int32_t>(rng_.below(p.size()));
+  if (taken(r)) return {};
+  constexpr std::int32_t kWindow = 8;
+  std::vector<std::int32_t> group{r}, cells{p[static_cast<std::size_t>(t0)]};
+  std::vector<std::uint8_t>& mark = mark_;  // all 0 between calls
+  mark.resize(static_cast<std::size_t>(moves_.size()), 0);
+  mark[static_cast<std::size_t>(cells[0])] = 1;
+  for (std::size_t h = 0; h < cells.size() && h < 256 && group.size() < options_.neighborhood; ++h) {
+    for (const auto& s : occ_.stays(cells[h])) {
+      if (s.first <= t0 + kWindow && s.last >= t0 - kWindow) add(group, s.robot);
+    }
+    for (auto span : {moves_.out(cells[h]), moves_.in(cells[h])}) {
+      for (std::int32_t w : span) {
+        if (!mark[static_cast<std::size_t>(w)]) {
+          mark[static_cast<std::size_t>(w)] = 1;
+          cells.push_back(w);
+        }
+      }
+    }
+  }
+  for (std::int32_t c : cells) mark[static_cast<std::size_t>(c)] = 0;
+  return group;
+}
+
+std::vector<std::int32_t> Lns::random_group() {
+  std::vector<std::int32_t> group;
+  const std::size_t n = paths_.size();
+  for (std::size_t tries = 0; group.size() < std::min(n, options_.neighborhood) && tries < 8 * n + 64;
+       ++tries) {
+    add(group, static_cast<std::int32_t>(rng_.below(n)));
+  }
+  return group;
+}
+
+// A robot whose search fails keeps its old path when that still fits among the new ones, so
+// one hard robot does not waste the rest.
+std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only) {
+  std::int64_t old_sum = 0, lb_left = 0;
+  last_expanded_ = 0;
+  for (std::int32_t r : group) {
+    if (!exact_[r]) distances(r);  // the exact bound, for the room below (once: it never changes)
+    old_sum += finish(r);
+    lb_left += lb_[r];
+    occ_.remove(r, paths_[r]);
+  }
+  rng_.shuffle(group);
+  if (old != nullptr) {
+    old->clear();
+    for (std::int32_t r : group) old->push_back(paths_[r]);
+  }
+  fresh_.assign(group.size(), {});
+  std::int64_t new_sum = 0;
+  std::size_t done = 0;
+  for (; done < group.size(); ++done) {
+    const std::int32_t r = group[done];
+    lb_left -= lb_[r];
+    // The sum must end below old_sum, and every robot after this one needs its bound.
+    const std::int64_t room = old_sum - 1 - new_sum - lb_left;
+    const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
+    bool found = false;
+    // When the old path still fits, only a shorter one is worth a search: the bound ends
+    // the searches that cannot beat it early (random-1, N = 1000: 1.5x the lower bound
+    // after 2.8-3.5 s instead of 5.2-5.9 s).
+    const bool old_fits = occ_.fits(paths_[r]);
+    const std::int32_t bound = old_fits && shorter_only ? std::min(horizon, finish(r) - 1) : horizon;
+    if (bound >= lb_[r]) {
+      const SearchLimits limits{bound, options_.max_expansions};
+      found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
+      last_expanded_ += search_.expanded();
+    }
+    if (!found && old_fits) {
+      fresh_[done] = paths_[r];
+      found = true;
+    }
+    if (!found) break;
+    occ_.add(r, fresh_[done]);
+    new_sum += static_cast<std::int64_t>(fresh_[done].size()) - 1;
+  }
+  const bool keep = done == group.size() && new_sum < old_sum;
+  for (std::size_t k = 0; k < done; ++k) occ_.remove(group[k], fresh_[k]);
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    if (keep) paths_[group[k]] = std::move(fresh_[k]);
+    occ_.add(group[k], paths_[group[k]]);
+  }
+  return keep ? old_sum - new_sum : 0;
+}
+
+}  // namespace tracs::improve_detail
