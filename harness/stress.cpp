@@ -170,6 +170,7 @@ StressCase stress_case(std::uint64_t seed, double max_density) {
     c.options.improve = true;
     c.options.improvement.time_s = 0;
     c.options.improvement.iterations = 50;
+    c.options.improvement.threads = seed % 6 == 5 ? 2 : 1;  // the parallel rounds on every other
   }
   return c;
 }
@@ -222,8 +223,9 @@ StressSummary run_stress(const StressOptions& o) {
                 std::to_string(grid.free_count()), std::to_string(c.n), std::string(to_string(v)),
                 fmt::format("{:.3f}", c.options.rho), std::to_string(c.options.headway),
                 std::to_string(c.options.router.k), c.options.reorder ? "1" : "0",
-                c.options.improve ? "1" : "0", r.outcome, r.planner_status, std::to_string(r.robots_at_goal),
-                std::to_string(r.makespan), std::to_string(r.flowtime), fmt::format("{:.1f}", child.wall_ms),
+                c.options.improve ? std::to_string(c.options.improvement.threads) : "0", r.outcome,
+                r.planner_status, std::to_string(r.robots_at_goal), std::to_string(r.makespan),
+                std::to_string(r.flowtime), fmt::format("{:.1f}", child.wall_ms),
                 fmt::format("{:.1f}", child.peak_rss_mb), r.message.substr(0, 300)});
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && (now - last > std::chrono::seconds(2) || i + 1 == o.count)) {

@@ -27,7 +27,9 @@ struct StressCase {
 // Layout: shelves 2-12 x 1-3, aisles and cross aisles 1-3, 1-8 x 1-6 blocks, border 0-2,
 // workstations 0-6 per side, wall or not; rho in [0.1, 1], headway 0-3, k 1-6, either variant;
 // the reordering pass (PlanOptions::reorder) on odd seeds and the improvement phase
-// (PlanOptions::improve, 50 neighbourhoods: deterministic) on seeds = 2 mod 3.
+// (PlanOptions::improve, 50 neighbourhoods: deterministic) on seeds = 2 mod 3, with two
+// searchers in parallel rounds on seeds = 5 mod 6. The CSV's `improve` column has the number
+// of searchers (0: no phase).
 StressCase stress_case(std::uint64_t seed, double max_density = 0.3);
 
 struct StressOptions {

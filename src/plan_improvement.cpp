@@ -5,6 +5,7 @@
 #include <atomic>
 #include <barrier>
 #include <chrono>
+#include <exception>
 #include <memory>
 #include <thread>
 
@@ -111,41 +112,65 @@ void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const 
   std::vector<std::uint8_t> taken(robots, 0);
   std::atomic<bool> done{false};
   std::barrier sync(static_cast<std::ptrdiff_t>(n));
+  // No exception may cross a barrier, or the others would wait there for ever: a searcher's
+  // is kept and thrown by the first between rounds, after the helpers have been let go.
+  std::vector<std::exception_ptr> errors(n);
   const auto work = [&](std::size_t j) {
     Proposal& p = props[j];
     if (p.group.empty()) return;
-    p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
-    p.expanded = w[j]->last_expanded();
+    try {
+      p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
+      p.expanded = w[j]->last_expanded();
+    } catch (...) {
+      errors[j] = std::current_exception();
+    }
+  };
+  const auto release = [&] {  // the helpers wait at the start of a round: let them return
+    done.store(true);
+    sync.arrive_and_wait();
   };
   std::vector<std::jthread> helpers;
-  for (std::size_t j = 1; j < n; ++j) {
-    helpers.emplace_back([&, j] {
-      for (;;) {
-        sync.arrive_and_wait();  // a round begins, or the phase ends
-        if (done.load()) return;
-        work(j);
-        sync.arrive_and_wait();
+  try {
+    for (std::size_t j = 1; j < n; ++j) {
+      helpers.emplace_back([&, j] {
+        for (;;) {
+          sync.arrive_and_wait();  // a round begins, or the phase ends
+          if (done.load()) return;
+          work(j);
+          sync.arrive_and_wait();
+        }
+      });
+    }
+  } catch (...) {  // no thread for some: arrive for them, so the others can be let go
+    for (std::size_t k = helpers.size() + 1; k < n; ++k) sync.arrive_and_drop();
+    release();
+    throw;
+  }
+  try {
+    while (!limits.reached(report)) {
+      std::size_t used = n;
+      if (limits.options.iterations > 0) used = std::min(n, limits.options.iterations - report.iterations);
+      for (std::size_t j = 0; j < n; ++j) {
+        props[j].group.clear();
+        props[j].gain = 0;
+        if (j < used) props[j].group = w[0]->choose(props[j].choice, &taken);
       }
-    });
-  }
-  while (!limits.reached(report)) {
-    std::size_t used = n;
-    if (limits.options.iterations > 0) used = std::min(n, limits.options.iterations - report.iterations);
-    for (std::size_t j = 0; j < n; ++j) {
-      props[j].group.clear();
-      props[j].gain = 0;
-      if (j < used) props[j].group = w[0]->choose(props[j].choice, &taken);
+      for (std::size_t j = 0; j < used; ++j) {
+        for (std::int32_t r : props[j].group) taken[static_cast<std::size_t>(r)] = 0;
+      }
+      sync.arrive_and_wait();
+      work(0);
+      sync.arrive_and_wait();
+      for (const std::exception_ptr& e : errors) {
+        if (e) std::rethrow_exception(e);
+      }
+      commit_round(w, props, used, t0, report);
     }
-    for (std::size_t j = 0; j < used; ++j) {
-      for (std::int32_t r : props[j].group) taken[static_cast<std::size_t>(r)] = 0;
-    }
-    sync.arrive_and_wait();
-    work(0);
-    sync.arrive_and_wait();
-    commit_round(w, props, used, t0, report);
+  } catch (...) {
+    release();
+    throw;
   }
-  done.store(true);
-  sync.arrive_and_wait();  // the helpers see `done` and return
+  release();
 }
 
 }  // namespace

@@ -80,7 +80,9 @@ TEST(Stress, EveryPlanValidNoCrashNoHangUnsolvedCounted) {
   std::set<std::string> unsolved;
   for (const auto& row : t.rows) {
     EXPECT_TRUE(row[outcome] == "solved" || row[outcome] == "unsolved") << row[seed];
-    EXPECT_EQ(row[improve], std::stoull(row[seed]) % 3 == 2 ? "1" : "0") << row[seed];
+    // The improvement phase's searchers: none, or 1, or 2 (its parallel rounds) on seeds = 5 mod 6.
+    const std::uint64_t sd = std::stoull(row[seed]);
+    EXPECT_EQ(row[improve], sd % 3 != 2 ? "0" : sd % 6 == 5 ? "2" : "1") << row[seed];
     if (row[outcome] == "unsolved") unsolved.insert(row[seed]);
   }
   EXPECT_EQ(unsolved.size(), s.unsolved);
