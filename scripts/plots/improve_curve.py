@@ -19,19 +19,23 @@ def profile(path):
     im = m["improve"]
     start_s = (m["planning_ms"] - im["ms"]) / 1000.0  # the plan before the phase
     lb = m["lower_bound"]
-    return [(start_s + ms / 1000.0, flow / lb, flow) for ms, flow in im["trace"]], lb
+    with open(path) as f:
+        threads = json.load(f)["params"].get("improve_threads", 1)
+    return [(start_s + ms / 1000.0, flow / lb, flow) for ms, flow in im["trace"]], threads
 
 
 def main(out_png, out_csv, plans):
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     with open(out_csv, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["run", "seconds", "flowtime", "flowtime_over_lb"])
+        w.writerow(["run", "threads", "seconds", "flowtime", "flowtime_over_lb"])
         for i, path in enumerate(plans, 1):
-            points, _ = profile(path)
+            points, threads = profile(path)
             for s, ratio, flow in points:
-                w.writerow([i, f"{s:.3f}", flow, f"{ratio:.4f}"])
-            ax.step([p[0] for p in points], [p[1] for p in points], where="post", label=f"TRACS --improve, run {i}")
+                w.writerow([i, threads, f"{s:.3f}", flow, f"{ratio:.4f}"])
+            label = f"TRACS --improve, {threads} searcher{'s' if threads > 1 else ''}, run {i}"
+            ax.step([p[0] for p in points], [p[1] for p in points], where="post", label=label,
+                    linestyle="-" if threads == 1 else "--")
     ax.axhline(1.5, color="grey", linestyle="--", linewidth=1, label="issue 4 target (1.5x)")
     ax.plot([3.5], [1.67], "kx", label="lacam3 first solution (issue 4)")
     ax.set_xscale("log")
