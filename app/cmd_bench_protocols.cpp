@@ -30,6 +30,7 @@ struct CommonArgs {
   int radius = tracs::PlanOptions{}.router.radius;
   bool reorder = false;
   double improve_s = 0;  // 0: no improvement phase
+  std::size_t improve_threads = 1;
 };
 
 // The command line as typed, for summary.md ("the exact command line that produced it").
@@ -89,6 +90,10 @@ void add_common(CLI::App* cmd, CommonArgs& a, double& time_limit, double default
          "TRACS: improve each stay plan for SEC seconds within the run's limit (tracs plan --improve)")
       ->check(finite_number())
       ->check(CLI::Range(1e-6, 1e9));
+  cmd->add_option("--improve-threads", a.improve_threads,
+                  "TRACS: searchers of --improve replanning at once (tracs plan --improve-threads)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
   time_limit = default_limit;
   cmd->add_option(limit_name, time_limit, "Per-run time limit, seconds")
       ->check(finite_number())
@@ -111,6 +116,7 @@ CommonOptions common_options(const CommonArgs& a, double time_limit) {
   o.tracs.options.reorder = a.reorder;
   o.tracs.options.improve = a.improve_s > 0;
   if (o.tracs.options.improve) o.tracs.options.improvement.time_s = a.improve_s;
+  o.tracs.options.improvement.threads = a.improve_threads;
   o.command_line = own_command_line();
   if (!a.no_figures) o.draw = run_plot_script;
   if (!o.run_tracs && o.peers.empty()) {

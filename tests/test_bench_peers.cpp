@@ -140,25 +140,28 @@ TEST(BenchPeers, SeededInstancesAreWrittenForPeersAndReproducible) {
 }
 
 TEST(BenchPeers, TracsRunsCarryTheReorderAndImproveFlags) {
-  // --reorder and --improve reach the TRACS child: its parameters in runs.csv say so, and the
-  // plans validate.
+  // --reorder, --improve and --improve-threads reach the TRACS child: its parameters in
+  // runs.csv say so, and the plans validate.
   const fs::path out = fresh_dir("reorder");
-  const std::string cmd =
-      std::string(TRACS_CLI) +
-      " bench fixed-scene --no-figures --variant stay --reorder --improve 0.05 --time-limit 5 "
-      "--map " +
-      (kData / "bench/tiny.map").string() + " --n 2,3 --seeds 1 --out " + out.string() + " 2>/dev/null";
+  const std::string cmd = std::string(TRACS_CLI) +
+                          " bench fixed-scene --no-figures --variant stay --reorder --improve 0.05 "
+                          "--improve-threads 2 --time-limit 5 "
+                          "--map " +
+                          (kData / "bench/tiny.map").string() + " --n 2,3 --seeds 1 --out " + out.string() +
+                          " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const CsvTable t = read_csv(out / "runs.csv");
   ASSERT_EQ(t.rows.size(), 2u);
   const auto reorder = static_cast<std::size_t>(t.column("tracs.reorder"));
   const auto improve = static_cast<std::size_t>(t.column("tracs.improve"));
   const auto improve_s = static_cast<std::size_t>(t.column("tracs.improve_s"));
+  const auto improve_threads = static_cast<std::size_t>(t.column("tracs.improve_threads"));
   const auto valid = static_cast<std::size_t>(t.column("valid"));
   for (const auto& r : t.rows) {
     EXPECT_EQ(r[reorder], "true");
     EXPECT_EQ(r[improve], "true");
     EXPECT_EQ(r[improve_s], "0.05");
+    EXPECT_EQ(r[improve_threads], "2");
     EXPECT_EQ(r[valid], "true");
   }
   fs::remove_all(out);
