@@ -72,19 +72,22 @@ struct Proposal {
   bool kept = false;
 };
 
+// Proposal q belongs to searcher q % n. Every proposal's gain is taken in, in order, where its
+// paths still fit; then every copy gets the same plan as the first searcher's.
 void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& props, std::size_t used,
                   Clock::time_point t0, ImproveReport& report) {
+  const std::size_t n = w.size();
   Lns& master = *w[0];
   std::vector<DensePath> fresh;
-  for (std::size_t j = 0; j < used; ++j) {
-    Proposal& p = props[j];
+  for (std::size_t q = 0; q < used; ++q) {
+    Proposal& p = props[q];
     if (p.group.empty()) continue;  // every robot was taken this round (tiny fleets)
     ++report.iterations;
-    if (j == 0 || p.gain <= 0) {
+    if (q % n == 0 || p.gain <= 0) {
       p.kept = p.gain > 0;  // the first searcher's copy is the plan
     } else {
       fresh.clear();
-      for (std::int32_t r : p.group) fresh.push_back(w[j]->path(r));
+      for (std::int32_t r : p.group) fresh.push_back(w[q % n]->path(r));
       p.kept = master.try_commit(p.group, fresh);
     }
     master.learn(p.choice, p.kept ? p.gain : 0, p.group.size(), p.expanded);
@@ -93,14 +96,14 @@ void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& p
       note_gain(t0, master.flowtime(), report);
     }
   }
-  for (std::size_t j = 1; j < w.size(); ++j) {  // the same plan in every copy
-    if (j < used && props[j].gain > 0 && !props[j].kept) {
-      for (std::size_t k = 0; k < props[j].group.size(); ++k)
-        w[j]->set_path(props[j].group[k], props[j].old[k]);
-    }
-    for (std::size_t i = 0; i < used; ++i) {
-      if (i == j || !props[i].kept) continue;
-      for (std::int32_t r : props[i].group) w[j]->set_path(r, master.path(r));
+  for (std::size_t j = 1; j < n; ++j) {  // the same plan in every copy (the groups are disjoint)
+    for (std::size_t q = 0; q < used; ++q) {
+      const Proposal& p = props[q];
+      if (q % n == j && p.gain > 0 && !p.kept) {
+        for (std::size_t k = 0; k < p.group.size(); ++k) w[j]->set_path(p.group[k], p.old[k]);
+      } else if (q % n != j && p.kept) {
+        for (std::int32_t r : p.group) w[j]->set_path(r, master.path(r));
+      }
     }
   }
 }
@@ -108,21 +111,28 @@ void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& p
 void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const Limits& limits,
                 Clock::time_point t0, ImproveReport& report) {
   const std::size_t n = w.size();
-  std::vector<Proposal> props(n);
+  // A few neighbourhoods per searcher and round, one after another on its own copy: a round
+  // waits for its slowest searcher, and over several searches their times even out.
+  constexpr std::size_t kPerRound = 4;
+  std::vector<Proposal> props(n * kPerRound);
   std::vector<std::uint8_t> taken(robots, 0);
   std::atomic<bool> done{false};
   std::barrier sync(static_cast<std::ptrdiff_t>(n));
   // No exception may cross a barrier, or the others would wait there for ever: a searcher's
   // is kept and thrown by the first between rounds, after the helpers have been let go.
   std::vector<std::exception_ptr> errors(n);
+  std::size_t used = 0;  // proposals this round
   const auto work = [&](std::size_t j) {
-    Proposal& p = props[j];
-    if (p.group.empty()) return;
-    try {
-      p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
-      p.expanded = w[j]->last_expanded();
-    } catch (...) {
-      errors[j] = std::current_exception();
+    for (std::size_t q = j; q < used; q += n) {
+      Proposal& p = props[q];
+      if (p.group.empty()) continue;
+      try {
+        p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
+        p.expanded = w[j]->last_expanded();
+      } catch (...) {
+        errors[j] = std::current_exception();
+        return;
+      }
     }
   };
   const auto release = [&] {  // the helpers wait at the start of a round: let them return
@@ -148,15 +158,14 @@ void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const 
   }
   try {
     while (!limits.reached(report)) {
-      std::size_t used = n;
-      if (limits.options.iterations > 0) used = std::min(n, limits.options.iterations - report.iterations);
-      for (std::size_t j = 0; j < n; ++j) {
-        props[j].group.clear();
-        props[j].gain = 0;
-        if (j < used) props[j].group = w[0]->choose(props[j].choice, &taken);
+      used = props.size();
+      if (limits.options.iterations > 0) used = std::min(used, limits.options.iterations - report.iterations);
+      for (std::size_t q = 0; q < used; ++q) {
+        props[q].group = w[0]->choose(props[q].choice, &taken);
+        props[q].gain = 0;
       }
-      for (std::size_t j = 0; j < used; ++j) {
-        for (std::int32_t r : props[j].group) taken[static_cast<std::size_t>(r)] = 0;
+      for (std::size_t q = 0; q < used; ++q) {
+        for (std::int32_t r : props[q].group) taken[static_cast<std::size_t>(r)] = 0;
       }
       sync.arrive_and_wait();
       work(0);

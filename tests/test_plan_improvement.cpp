@@ -212,7 +212,7 @@ TEST(PlanImprovement, ParallelRoundsKeepThePlanValidAndTheSameForASeed) {
   EXPECT_EQ(r.accepted, r.accepted_by[0] + r.accepted_by[1] + r.accepted_by[2]);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 173,178 (-9.1%)
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 174,984 (-8.1%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
