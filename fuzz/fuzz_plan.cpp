@@ -80,6 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   opt.improve = (flags & 64) != 0;
   opt.improvement.time_s = 0;  // bounded by iterations: a fuzz run is deterministic
   opt.improvement.iterations = 20;
+  opt.improvement.threads = (flags & 128) ? 2 : 1;  // its parallel rounds (the same plan for a seed)
   opt.rho = 0.1 + 0.9 * (in.next() / 255.0);
   opt.headway = in.next() % 4;
   opt.router.k = 1 + in.next() % 4;

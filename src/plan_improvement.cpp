@@ -59,10 +59,11 @@ void run_serial(Lns& lns, const Limits& limits, Clock::time_point t0, ImproveRep
   }
 }
 
-// Rounds of several searchers, each on its own copy of the plan: the first chooses one
-// neighbourhood per searcher (no robot in two), all replan at once, then the first takes the
-// others' gains in, in order, where their paths still fit, and every copy ends the round with
-// the same plan. Deterministic for a seed and a number of threads when bounded by iterations.
+// Rounds of several searchers, each on its own copy of the plan: the first chooses a few
+// neighbourhoods per searcher (no robot in two), all replan theirs at once, then the first
+// takes the others' gains in, in order, where their paths still fit, and every copy ends the
+// round with the same plan. Deterministic for a seed and a number of threads when bounded by
+// iterations.
 struct Proposal {
   std::vector<std::int32_t> group;
   std::vector<DensePath> old;
@@ -163,6 +164,7 @@ void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const 
       for (std::size_t q = 0; q < used; ++q) {
         props[q].group = w[0]->choose(props[q].choice, &taken);
         props[q].gain = 0;
+        props[q].kept = false;
       }
       for (std::size_t q = 0; q < used; ++q) {
         for (std::int32_t r : props[q].group) taken[static_cast<std::size_t>(r)] = 0;
