@@ -266,9 +266,7 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     const std::int64_t room = old_sum - 1 - new_sum - lb_left;
     const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
     bool found = false;
-    // When the old path still fits, only a shorter one is worth a search: the bound ends
-    // the searches that cannot beat it early (random-1, N = 1000: 1.5x the lower bound
-    // after 2.8-3.5 s instead of 5.2-5.9 s).
+    // Shorter-only mode (Choice): while the old path still fits, only a shorter one counts.
     const bool old_fits = occ_.fits(paths_[r]);
     const std::int32_t bound = old_fits && shorter_only ? std::min(horizon, finish(r) - 1) : horizon;
     if (bound >= lb_[r]) {
