@@ -267,14 +267,15 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     const auto horizon = static_cast<std::int32_t>(std::min<std::int64_t>(room, horizon_));
     bool found = false;
     // Shorter-only mode (Choice): while the old path still fits, only a shorter one counts.
-    const bool old_fits = occ_.fits(paths_[r]);
-    const std::int32_t bound = old_fits && shorter_only ? std::min(horizon, finish(r) - 1) : horizon;
+    // In the free mode whether it fits matters only when the search fails.
+    const bool old_fits = shorter_only && occ_.fits(paths_[r]);
+    const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
     if (bound >= lb_[r]) {
       const SearchLimits limits{bound, options_.max_expansions};
       found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       last_expanded_ += search_.expanded();
     }
-    if (!found && old_fits) {
+    if (!found && (old_fits || (!shorter_only && occ_.fits(paths_[r])))) {
       fresh_[done] = paths_[r];
       found = true;
     }

@@ -46,16 +46,17 @@ struct Limits {
   }
 };
 
-void note_gain(Clock::time_point t0, std::int64_t flowtime, ImproveReport& report) {
+// The flowtime (a sum over every robot) only when the trace takes a point.
+void note_gain(Clock::time_point t0, const Lns& plan, ImproveReport& report) {
   ++report.accepted;
   const double at = since(t0);
-  if (at >= report.trace.back().first + kTraceMs) report.trace.emplace_back(at, flowtime);
+  if (at >= report.trace.back().first + kTraceMs) report.trace.emplace_back(at, plan.flowtime());
 }
 
 void run_serial(Lns& lns, const Limits& limits, Clock::time_point t0, ImproveReport& report) {
   while (!limits.reached(report)) {
     ++report.iterations;
-    if (lns.iterate(report)) note_gain(t0, lns.flowtime(), report);
+    if (lns.iterate(report)) note_gain(t0, lns, report);
   }
 }
 
@@ -94,7 +95,7 @@ void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& p
     master.learn(p.choice, p.kept ? p.gain : 0, p.group.size(), p.expanded);
     if (p.kept) {
       ++report.accepted_by[p.choice.rule];
-      note_gain(t0, master.flowtime(), report);
+      note_gain(t0, master, report);
     }
   }
   for (std::size_t j = 1; j < n; ++j) {  // the same plan in every copy (the groups are disjoint)

@@ -32,8 +32,8 @@ struct ImproveOptions {
   // random-1, 5 s: 1.47x the lower bound with 2,500 or 5,000, 1.56x with 10,000).
   std::size_t max_expansions = 5000;
   std::uint64_t seed = 0;
-  // Searchers replanning at once, in rounds: each round one neighbourhood per searcher, the
-  // gains taken in order where they still fit (1: the plain loop).
+  // Searchers replanning at once, in rounds: each round a few neighbourhoods per searcher,
+  // the gains taken in order where they still fit (1: the plain loop).
   std::size_t threads = 1;
 };
 
