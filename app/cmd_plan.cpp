@@ -33,6 +33,7 @@ struct PlanArgs {
   std::string finisher = "search";
   std::string last_search = "on";
   std::string staging = "on";
+  std::string prioritized = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -78,6 +79,7 @@ int run_plan(PlanArgs& args) {
   args.options.finish_with_search = args.finisher == "search";
   args.options.last_search = args.last_search == "on";
   args.options.stage = args.staging == "on";
+  args.options.prioritize = args.prioritized == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -89,13 +91,15 @@ int run_plan(PlanArgs& args) {
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
       "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
-      "parking={} improve={}\n",
+      "prioritized={} parking={} improve={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished)
                       : std::string("unused"),
       m.staging.used ? std::string(to_string(m.staging.status)) : std::string("unused"),
+      m.prioritized.used ? fmt::format("{}:{}_orders", to_string(m.prioritized.status), m.prioritized.orders)
+                         : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
                      : std::string("unused"),
       m.improve.used ? fmt::format("{}->{}:{}_of_{}_kept", m.improve.flowtime_before,
@@ -176,9 +180,10 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0, 1'000'000'000))
       ->capture_default_str();
   cmd->add_option("--attempts", args->options.attempts,
-                  "stay: attempts before giving up, 1 to 6: the scheduler, staging through holding cells, "
-                  "three scheduler runs with one setting changed each, then safe parking from the start")
-      ->check(CLI::Range(1, 6))
+                  "stay: attempts before giving up, 1 to 7: the scheduler, staging through holding cells, "
+                  "three scheduler runs with one setting changed each, prioritized planning, then safe "
+                  "parking from the start")
+      ->check(CLI::Range(1, 7))
       ->capture_default_str();
   cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
                   "configurations the search may keep before it gives up")
@@ -198,6 +203,15 @@ void add_plan_command(CLI::App& app, Runner& run) {
          "stay: the attempt that plans starts -> holding cells in the open areas and goals -> holding "
          "cells on the reversed graph, then joins the two")
       ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--prioritized", args->prioritized,
+                  "stay: the attempt that plans one robot at a time around the ones before it, moving "
+                  "a robot that finds no path to a random earlier place in the order")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--prioritized-states", args->options.prioritized.max_expansions,
+                  "states that attempt's searches may expand in all before it gives up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
       ->capture_default_str();
   cmd->add_option("--staging-takeover", args->options.staging.search_unfinished,
                   "stay: robots the first scheduler run may leave for its finishing search; with more, "

@@ -38,6 +38,7 @@ add_library(tracs
   plan_metrics.cpp
   planner.cpp
   planner_staging.cpp
+  prioritized_planning.cpp
   routing_graph.cpp
   scen_io.cpp
   scheduler_admission.cpp

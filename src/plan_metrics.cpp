@@ -131,6 +131,14 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"compressed", st.compressed},
                   {"took_over_from", st.took_over_from},
                   {"ms", st.ms}};
+  const PrioritizedReport& pr = m.prioritized;
+  j["prioritized"] = {{"used", pr.used},
+                      {"status", std::string(to_string(pr.status))},
+                      {"orders", pr.orders},
+                      {"most_planned", pr.most_planned},
+                      {"expanded", pr.expanded},
+                      {"last_failed", pr.last_failed},
+                      {"ms", pr.ms}};
   const ParkingReport& p = m.parking;
   j["parking"] = {{"used", p.used},
                   {"tries", p.tries},
@@ -175,6 +183,10 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging_period", o.staging.period},
           {"staging_search_unfinished", o.staging.search_unfinished},
           {"staging_first_density", o.staging.first_density},
+          {"prioritized", o.prioritize},
+          {"prioritized_max_expansions", o.prioritized.max_expansions},
+          {"prioritized_per_robot_cell", o.prioritized.per_robot_cell},
+          {"prioritized_seed", o.prioritized.seed},
           {"reorder", o.reorder},
           {"reorder_check_budget", o.reordering.check_budget},
           {"reorder_retry_steps", o.reordering.retry_steps},

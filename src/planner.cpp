@@ -13,6 +13,7 @@
 #include "planner_parts.hpp"
 #include "planner_staging.hpp"
 #include "tracs/peak_memory.hpp"
+#include "tracs/prioritized_planning.hpp"
 #include "tracs/validator.hpp"
 
 namespace tracs {
@@ -114,11 +115,23 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
 // others do not (N=1000 there: 25 of 25, the others none), in well under a second, while a
 // scheduler re-run at that density can take most of a minute (81x125 preset, N=1111, seed 2:
 // 50 s with lookahead 4). In a dense fleet it comes first (StagingOptions::first_density).
-// Safe parking from the start, then the search, is the last (18 of the 25 at N=500 alone).
-enum class Attempt { kScheduler, kStaging, kLookahead, kNoGoalAvoidance, kParkPenalty, kParking };
-constexpr std::array<Attempt, 6> kAttemptOrder = {Attempt::kScheduler,   Attempt::kStaging,
-                                                  Attempt::kLookahead,   Attempt::kNoGoalAvoidance,
-                                                  Attempt::kParkPenalty, Attempt::kParking};
+// Prioritized planning comes next, before the re-runs, with half of the time left: in stress
+// seeds 1-1,000 it takes the runs to 997 solved (972 in session 14), and of the 6 it takes
+// from the re-runs and safe parking, every plan is shorter (flowtime 37,947 against 395,969 in
+// all). Safe parking from the start, then the search, is the last (18 of the 25 at N=500
+// alone).
+enum class Attempt {
+  kScheduler,
+  kStaging,
+  kLookahead,
+  kNoGoalAvoidance,
+  kParkPenalty,
+  kPrioritized,
+  kParking
+};
+constexpr std::array<Attempt, 7> kAttemptOrder = {
+    Attempt::kScheduler,       Attempt::kStaging,     Attempt::kPrioritized, Attempt::kLookahead,
+    Attempt::kNoGoalAvoidance, Attempt::kParkPenalty, Attempt::kParking};
 constexpr int kAttemptKinds = static_cast<int>(kAttemptOrder.size());
 
 // The options of an attempt, or nothing when it would repeat an earlier one exactly (its
@@ -128,6 +141,9 @@ std::optional<PlanOptions> attempt_options(const PlanOptions& base, Attempt kind
   switch (kind) {
     case Attempt::kStaging:
       if (!base.stage) return std::nullopt;
+      break;
+    case Attempt::kPrioritized:
+      if (!base.prioritize) return std::nullopt;
       break;
     case Attempt::kLookahead:
       if (base.scheduler.lookahead == 4) return std::nullopt;
@@ -202,6 +218,27 @@ ScheduleResult park_and_finish(lacam::Store& store, const RoutingGraph& graph, c
   return best;
 }
 
+// The prioritized-planning attempt: its plan, or every robot at its start and the reason.
+ScheduleResult prioritize(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                          const Termination& stop, PrioritizedReport& report) {
+  ScheduleResult sched;
+  sched.solution.variant = options.variant;
+  report = plan_prioritized(graph, inst, options.prioritized, stop, sched.solution.paths);
+  sched.status = report.status;
+  read_finish(inst, options.variant, sched.solution.paths, sched.finish);
+  if (report.status == PlanStatus::kSolved) return sched;
+  sched.message =
+      fmt::format("{}: prioritized planning placed at most {} of {} robots in {} orders ({} states)",
+                  to_string(report.status), report.most_planned, inst.size(), report.orders, report.expanded);
+  if (report.last_failed >= 0) {
+    const auto r = static_cast<std::size_t>(report.last_failed);
+    sched.message +=
+        fmt::format("; the last search that failed: robot {} from {} to {}", r,
+                    cell_text(graph.grid(), inst.starts[r]), cell_text(graph.grid(), inst.goals[r]));
+  }
+  return sched;
+}
+
 // `skip_search(unfinished)` true: the run is left unfinished for a later attempt to take over.
 ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
@@ -268,7 +305,9 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     const std::optional<PlanOptions> changed = attempt_options(options, kind);
     if (!changed) continue;
     const PlanOptions& a = *changed;
-    if (kind != Attempt::kParking && kind != Attempt::kStaging && !route()) {
+    const bool routed_attempt =
+        kind != Attempt::kParking && kind != Attempt::kStaging && kind != Attempt::kPrioritized;
+    if (routed_attempt && !route()) {
       best.status = PlanStatus::kTimeLimit;
       best.message = res.message;
       break;
@@ -276,6 +315,7 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     FinishReport report;
     ScheduleResult sched =
         kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
+        : kind == Attempt::kPrioritized ? prioritize(graph, inst, a, stop, res.metrics.prioritized)
         : kind == Attempt::kStaging
             ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
             : schedule_and_finish(store, graph, inst, a, stop,

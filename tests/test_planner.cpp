@@ -79,12 +79,14 @@ TEST(Planner, DeterministicForAnyThreadCount) {
 }
 
 // Stress seed 154 (tests/data/stress-154.*): a 12x11 warehouse of one-way rings, 14 robots, goals
-// on the rings. Every attempt (scheduler runs, safe parking, their finishing searches) leaves
-// robots unfinished; the search from the starts, bounded by memory and not by nodes, solves it.
+// on the rings. Every attempt but prioritized planning (scheduler runs, safe parking, their
+// finishing searches) leaves robots unfinished; the search from the starts, bounded by memory
+// and not by nodes, solves it.
 TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   const auto [inst, bg] = testutil::data_instance("stress-154.map", "stress-154.scen", 14);
   PlanOptions opt;
   opt.time_limit_s = 120;
+  opt.prioritize = false;  // it solves this seed (test_prioritized.cpp has its own)
   // PIBT's swap rule lets the finishing search solve this seed (test below); without it only
   // the last search does.
   opt.lacam.swap = false;

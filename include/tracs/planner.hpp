@@ -20,6 +20,7 @@
 #include "tracs/plan_improvement.hpp"
 #include "tracs/plan_reordering.hpp"
 #include "tracs/plan_status.hpp"
+#include "tracs/prioritized_planning.hpp"
 #include "tracs/solution.hpp"
 #include "tracs/staging.hpp"
 
@@ -58,12 +59,14 @@ struct PlanOptions {
   int handover_steps = 256;
   // stay: when scheduler + search end unsolved, up to this many attempts in all (planner.cpp,
   // kAttemptOrder): staging through holding cells (staging.hpp), three more scheduler runs,
-  // each with one setting changed, then safe parking from the start (parking_pibt.hpp) with the
-  // search behind it. In a dense fleet staging comes first (StagingOptions::first_density).
-  // 1: no retry, at most 6.
-  int attempts = 6;
+  // each with one setting changed, prioritized planning (prioritized_planning.hpp), then safe
+  // parking from the start (parking_pibt.hpp) with the search behind it. In a dense fleet
+  // staging comes first (StagingOptions::first_density). 1: no retry, at most 7.
+  int attempts = 7;
   bool stage = true;  // the staging attempt (off: skipped)
   StagingOptions staging;
+  bool prioritize = true;  // the prioritized-planning attempt (off: skipped)
+  PrioritizedOptions prioritized;
   ParkingOptions parking;  // the last attempt's settings ...
   int parking_tries = 6;   // ... and its runs, seeds parking.seed, +1, ... until one solves
   // When every attempt ends unsolved and time is left: the search on the whole problem from
@@ -121,14 +124,15 @@ struct PlanMetrics {
   std::array<QualityBucket, 4> path_quality;
   ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
-  FinishReport finisher;     // the configuration search after the scheduler, if it ran
-  StagingReport staging;     // staging through holding cells, when the attempts came to it
-  ParkingReport parking;     // safe parking, when the attempts came to it
-  FinishReport last_search;  // the search from the starts after every attempt (from_step 0)
-  ReorderReport reorder;     // the reordering pass at the end (PlanOptions::reorder)
-  ImproveReport improve;     // the improvement phase after it (PlanOptions::improve)
-  int attempts = 0;          // attempts made (stay retries with other settings)
-  bool validated = false;    // the validator ran and found the plan valid
+  FinishReport finisher;          // the configuration search after the scheduler, if it ran
+  StagingReport staging;          // staging through holding cells, when the attempts came to it
+  PrioritizedReport prioritized;  // prioritized planning, when the attempts came to it
+  ParkingReport parking;          // safe parking, when the attempts came to it
+  FinishReport last_search;       // the search from the starts after every attempt (from_step 0)
+  ReorderReport reorder;          // the reordering pass at the end (PlanOptions::reorder)
+  ImproveReport improve;          // the improvement phase after it (PlanOptions::improve)
+  int attempts = 0;               // attempts made (stay retries with other settings)
+  bool validated = false;         // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path
   // quality covers only the robots measured until then.
   bool distances_complete = true;

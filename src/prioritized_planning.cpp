@@ -1,0 +1,159 @@
+// Prioritized planning with priority promotion (prioritized_planning.hpp).
+#include "tracs/prioritized_planning.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numeric>
+#include <optional>
+
+#include "occupancy_table.hpp"
+#include "space_time_search.hpp"
+#include "tracs/goal_distances.hpp"
+#include "tracs/rng.hpp"
+
+namespace tracs {
+namespace {
+
+using improve_detail::DensePath;
+using improve_detail::OccupancyTable;
+using improve_detail::SearchLimits;
+using improve_detail::SpaceTimeSearch;
+
+// One priority order after another over the same tables: plan() tries the current order and
+// leaves the occupancy empty again when it fails.
+class Prioritizer {
+ public:
+  Prioritizer(const MoveTable& moves, const Instance& inst, const PrioritizedOptions& options)
+      : moves_(moves),
+        occ_(moves.size()),
+        search_(moves),
+        dist_(moves, dense(moves, inst.goals)),
+        starts_(dense(moves, inst.starts)),
+        goals_(dense(moves, inst.goals)),
+        paths_(inst.size()),
+        order_(inst.size()) {
+    dist_.set_memory_bound(options.table_memory_mb << 20);
+    std::iota(order_.begin(), order_.end(), 0);
+  }
+
+  // Robots of the order placed before one found no path (all of them: solved), or before the
+  // deadline of `own` (its share of `stop`'s) or the budget of `report.expanded` ended the
+  // pass (`ended` then set).
+  std::size_t plan(const SearchLimits& limits, std::size_t budget, const Termination& own,
+                   const Termination& stop, PrioritizedReport& report, std::optional<PlanStatus>& ended) {
+    std::size_t k = 0;
+    for (; k < order_.size(); ++k) {
+      if (own.time_up()) {  // its share of the time (kNoProgress), or all of it
+        ended = stop.time_up() ? PlanStatus::kTimeLimit : PlanStatus::kNoProgress;
+        break;
+      }
+      if (report.expanded >= budget) {
+        ended = PlanStatus::kNoProgress;
+        break;
+      }
+      const std::int32_t r = order_[k];
+      const auto i = static_cast<std::size_t>(r);
+      const bool found = search_.plan(occ_, dist_.table(i), starts_[i], goals_[i], limits, paths_[i]);
+      report.expanded += search_.expanded();
+      if (!found) break;
+      occ_.add(r, paths_[i]);
+    }
+    if (k < order_.size()) {
+      for (std::size_t j = 0; j < k; ++j) occ_.remove(order_[j], paths_[static_cast<std::size_t>(order_[j])]);
+    }
+    return k;
+  }
+
+  // The robot at place k found no path: it moves to a random earlier place.
+  void promote(std::size_t k, Rng& rng) {
+    const auto to = static_cast<std::ptrdiff_t>(rng.below(k));
+    const auto at = static_cast<std::ptrdiff_t>(k);
+    std::rotate(order_.begin() + to, order_.begin() + at, order_.begin() + at + 1);
+  }
+
+  std::int32_t robot_at(std::size_t k) const { return order_[k]; }
+
+  void copy_paths(std::vector<std::vector<Cell>>& out) const {
+    out.assign(paths_.size(), {});
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
+    }
+  }
+
+ private:
+  static std::vector<std::int32_t> dense(const MoveTable& moves, const std::vector<Cell>& cells) {
+    std::vector<std::int32_t> d;
+    d.reserve(cells.size());
+    for (Cell c : cells) d.push_back(moves.id(c));
+    return d;
+  }
+
+  const MoveTable& moves_;
+  OccupancyTable occ_;
+  SpaceTimeSearch search_;
+  GoalDistances dist_;
+  std::vector<std::int32_t> starts_, goals_;
+  std::vector<DensePath> paths_;
+  std::vector<std::int32_t> order_;
+};
+
+SearchLimits search_limits(const RoutingGraph& graph, const PrioritizedOptions& options,
+                           const Termination& stop) {
+  const Grid& grid = graph.grid();
+  const std::int64_t steps =
+      stop.max_steps() > 0 ? stop.max_steps() : 64LL * (grid.width() + grid.height()) + 1000;
+  SearchLimits limits;
+  limits.horizon =
+      static_cast<std::int32_t>(std::min<std::int64_t>(steps, std::numeric_limits<std::int32_t>::max() / 2));
+  limits.max_expansions = options.search_expansions > 0
+                              ? options.search_expansions
+                              : std::max<std::size_t>(20'000, 4 * grid.free_count());
+  return limits;
+}
+
+// `stop` with its deadline moved to `share` of the time it leaves after `now`.
+Termination share_of(const Termination& stop, double share, std::chrono::steady_clock::time_point now) {
+  if (!stop.deadline() || !(share < 1)) return stop;
+  const double left = std::chrono::duration<double>(*stop.deadline() - now).count();
+  return Termination(std::max(left * std::max(share, 0.0), 1e-9), stop.max_steps(), now);
+}
+
+}  // namespace
+
+PrioritizedReport plan_prioritized(const RoutingGraph& graph, const Instance& inst,
+                                   const PrioritizedOptions& options, const Termination& stop,
+                                   std::vector<std::vector<Cell>>& paths) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Termination own = share_of(stop, options.time_share, t0);
+  PrioritizedReport report;
+  report.used = true;
+  const MoveTable moves(graph);
+  const SearchLimits limits = search_limits(graph, options, own);
+  Prioritizer pp(moves, inst, options);
+  Rng rng(options.seed);
+  const std::size_t budget =
+      std::min(options.max_expansions, options.per_robot_cell * inst.size() * graph.grid().free_count());
+  std::optional<PlanStatus> ended;
+  for (;;) {
+    ++report.orders;
+    const std::size_t placed = pp.plan(limits, budget, own, stop, report, ended);
+    report.most_planned = std::max(report.most_planned, placed);
+    if (placed == inst.size()) break;
+    if (!ended) report.last_failed = pp.robot_at(placed);
+    if (!ended && placed == 0) ended = PlanStatus::kNoProgress;  // the first robot alone: no order helps
+    if (ended) break;
+    pp.promote(placed, rng);
+  }
+  report.status = ended.value_or(PlanStatus::kSolved);
+  if (report.status == PlanStatus::kSolved) {
+    pp.copy_paths(paths);
+  } else {
+    paths.assign(inst.size(), {});  // a valid plan that moves nobody
+    for (std::size_t i = 0; i < inst.size(); ++i) paths[i].push_back(inst.starts[i]);
+  }
+  report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace tracs
