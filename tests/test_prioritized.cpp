@@ -89,7 +89,26 @@ TEST(Prioritized, EndsWithEveryRobotAtItsStartWhenABoundStopsIt) {
   unmoved(paths);
 }
 
-// Through solve(): the attempt before safe parking, switched off by PlanOptions::prioritize.
+// Stress seed 1221 (tests/data/stress-1221.*, 29x9, 19 robots, a two-way dead-end corridor
+// holding 8 goals): no order is found, and the attempt stops at its share of the time left,
+// as no_progress, so that the attempts after it keep the rest.
+TEST(Prioritized, StopsAtItsShareOfTheTimeLeft) {
+  const auto [inst, bg] = testutil::data_instance("stress-1221.map", "stress-1221.scen", 19);
+  PrioritizedOptions opt;
+  opt.max_expansions = std::size_t{1} << 40;  // only the time bounds it
+  opt.per_robot_cell = std::size_t{1} << 20;
+  opt.time_share = 0.25;
+  const Termination stop(4.0, 2000);
+  std::vector<std::vector<Cell>> paths;
+  const PrioritizedReport rep = plan_prioritized(bg.graph, inst, opt, stop, paths);
+  EXPECT_FALSE(stop.time_up());  // about 1 s of the 4 s used
+  EXPECT_EQ(rep.status, PlanStatus::kNoProgress);
+  EXPECT_LT(rep.most_planned, inst.size());
+  EXPECT_GT(rep.orders, 1u);
+  EXPECT_GE(rep.ms, 900.0);
+}
+
+// Through solve(): the attempt after staging, switched off by PlanOptions::prioritize.
 TEST(Prioritized, IsTheAttemptThatSolvesStressSeed420) {
   const auto [inst, bg] = testutil::data_instance("stress-420.map", "stress-420.scen", 21);
   PlanOptions opt;
