@@ -81,6 +81,34 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-threads 0").code, 2);
 }
 
+// Stress seed 420: the other attempts leave it, prioritized planning solves it; the summary
+// line and the JSON say so, and the text plan validates.
+TEST(CliPlan, PrioritizedPlanningIsRecordedAndItsPlanValidates) {
+  test::TempDir dir("plan-prioritized");
+  const std::string map = kData + "/stress-420.map", scen = kData + "/stress-420.scen";
+  const std::string txt = dir.path("p.txt"), js = dir.path("p.json");
+  const auto r =
+      test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 -o " + txt + " --json " + js, 120);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(" prioritized=solved:"), std::string::npos) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["params"]["prioritized"].get<bool>());
+  EXPECT_EQ(j["metrics"]["prioritized"]["status"].get<std::string>(), "solved");
+  EXPECT_EQ(j["metrics"]["prioritized"]["most_planned"].get<int>(), 21);
+  const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 21 --solution " + txt);
+  EXPECT_EQ(v.code, 0) << v.output;
+
+  const auto off = test::run_cli(
+      "plan --map " + map + " --scen " + scen + " -N 21 --prioritized off --attempts 3 --last-search off",
+      120);
+  EXPECT_EQ(off.code, 1) << off.output;
+  EXPECT_NE(off.output.find(" prioritized=unused"), std::string::npos) << off.output;
+  EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --prioritized maybe").code, 2);
+  EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --attempts 8").code, 2);
+  EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --prioritized-states 0").code, 2);
+}
+
 TEST(CliPlan, VanishWritesJsonThatValidates) {
   test::TempDir dir("plan-vanish");
   const std::string js = dir.path("p.json");
