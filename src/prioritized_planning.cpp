@@ -20,8 +20,10 @@ using improve_detail::OccupancyTable;
 using improve_detail::SearchLimits;
 using improve_detail::SpaceTimeSearch;
 
-// One priority order after another over the same tables: plan() tries the current order and
-// leaves the occupancy empty again when it fails.
+// One priority order after another over the same tables. An order changes only from the
+// place a robot was promoted to, and the robots before that place keep their paths (the same
+// robots in the same order get the same searches), so the table keeps them and planning goes
+// on from there.
 class Prioritizer {
  public:
   Prioritizer(const MoveTable& moves, const Instance& inst, const PrioritizedOptions& options)
@@ -37,12 +39,13 @@ class Prioritizer {
     std::iota(order_.begin(), order_.end(), 0);
   }
 
-  // Robots of the order placed before one found no path (all of them: solved), or before the
+  // Plans the order from place `from` on (the robots before it are in the table) and returns
+  // the place of the first robot that found no path (the fleet's size: solved), or where the
   // deadline of `own` (its share of `stop`'s) or the budget of `report.expanded` ended the
   // pass (`ended` then set).
-  std::size_t plan(const SearchLimits& limits, std::size_t budget, const Termination& own,
+  std::size_t plan(std::size_t from, const SearchLimits& limits, std::size_t budget, const Termination& own,
                    const Termination& stop, PrioritizedReport& report, std::optional<PlanStatus>& ended) {
-    std::size_t k = 0;
+    std::size_t k = from;
     for (; k < order_.size(); ++k) {
       if (own.time_up()) {  // its share of the time (kNoProgress), or all of it
         ended = stop.time_up() ? PlanStatus::kTimeLimit : PlanStatus::kNoProgress;
@@ -59,17 +62,18 @@ class Prioritizer {
       if (!found) break;
       occ_.add(r, paths_[i]);
     }
-    if (k < order_.size()) {
-      for (std::size_t j = 0; j < k; ++j) occ_.remove(order_[j], paths_[static_cast<std::size_t>(order_[j])]);
-    }
     return k;
   }
 
-  // The robot at place k found no path: it moves to a random earlier place.
-  void promote(std::size_t k, Rng& rng) {
-    const auto to = static_cast<std::ptrdiff_t>(rng.below(k));
+  // The robot at place k found no path: it moves to a random earlier place, which is returned;
+  // the robots from there to k leave the table.
+  std::size_t promote(std::size_t k, Rng& rng) {
+    const std::size_t to = rng.below(k);
+    for (std::size_t j = to; j < k; ++j) occ_.remove(order_[j], paths_[static_cast<std::size_t>(order_[j])]);
     const auto at = static_cast<std::ptrdiff_t>(k);
-    std::rotate(order_.begin() + to, order_.begin() + at, order_.begin() + at + 1);
+    std::rotate(order_.begin() + static_cast<std::ptrdiff_t>(to), order_.begin() + at,
+                order_.begin() + at + 1);
+    return to;
   }
 
   std::int32_t robot_at(std::size_t k) const { return order_[k]; }
@@ -135,15 +139,15 @@ PrioritizedReport plan_prioritized(const RoutingGraph& graph, const Instance& in
   const std::size_t budget =
       std::min(options.max_expansions, options.per_robot_cell * inst.size() * graph.grid().free_count());
   std::optional<PlanStatus> ended;
-  for (;;) {
+  for (std::size_t from = 0;;) {
     ++report.orders;
-    const std::size_t placed = pp.plan(limits, budget, own, stop, report, ended);
+    const std::size_t placed = pp.plan(from, limits, budget, own, stop, report, ended);
     report.most_planned = std::max(report.most_planned, placed);
     if (placed == inst.size()) break;
     if (!ended) report.last_failed = pp.robot_at(placed);
     if (!ended && placed == 0) ended = PlanStatus::kNoProgress;  // the first robot alone: no order helps
     if (ended) break;
-    pp.promote(placed, rng);
+    from = pp.promote(placed, rng);
   }
   report.status = ended.value_or(PlanStatus::kSolved);
   if (report.status == PlanStatus::kSolved) {

@@ -31,8 +31,9 @@ struct PrioritizedOptions {
   // States all searches of one call may expand together before it gives up (a bound on the
   // work, with the deadline): at most this many, and at most `per_robot_cell` per robot and
   // free cell, so that a tiny instance fails fast. Measured on the 28 stress instances that the
-  // other attempts left unsolved in session 14: the 27 that this solves needed 0.01-43M states,
-  // at most 1,150 per robot and cell (seed 965: 104 robots, 360 cells).
+  // other attempts left unsolved in session 14: the 27 that this solves needed up to 28M states,
+  // at most 760 per robot and cell (seed 965: 104 robots, 360 cells); seed 1556 (99 robots, 332
+  // cells) needs 49.7M, 1,510 per robot and cell.
   std::size_t max_expansions = 50'000'000;
   std::size_t per_robot_cell = 2'000;
   // Of the time left before the deadline when it starts, the share it may use: the attempts
