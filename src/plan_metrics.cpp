@@ -177,6 +177,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"handover_steps", o.handover_steps},
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
+          {"search_time_share", o.search_time_share},
           {"last_search", o.last_search},
           {"last_search_memory_mb", o.last_search_memory_mb},
           {"staging", o.stage},

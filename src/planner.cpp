@@ -86,13 +86,17 @@ void search_last(lacam::Store& store, const RoutingGraph& graph, const Instance&
   if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
 }
 
-// LaCAM from where the scheduler stopped; on success the run is solved and the finish steps
-// are read off the joined paths (stay: the last arrival; vanish: the step on the goal).
+// LaCAM from where the scheduler stopped, with `share` of the time left; on success the run is
+// solved and the finish steps are read off the joined paths (stay: the last arrival; vanish:
+// the step on the goal). A search that used up its share gave up (no_progress): the attempts
+// after it have the rest.
 void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                       const PlanOptions& options, const Termination& stop, ScheduleResult& sched,
-                      FinishReport& report) {
-  report =
-      finish_with_lacam_in(store, graph, inst.goals, sched.solution.paths, search_options(options), stop);
+                      FinishReport& report, double share = 1) {
+  report = finish_with_lacam_in(store, graph, inst.goals, sched.solution.paths, search_options(options),
+                                stop.share_of_left(share));
+  const bool out_of_share = report.status == PlanStatus::kTimeLimit && !stop.time_up();
+  if (out_of_share) report.status = PlanStatus::kNoProgress;
   if (!report.used) return;
   // A failed search still leaves a longer valid prefix: finish steps from the joined paths.
   const std::size_t left = read_finish(inst, options.variant, sched.solution.paths, sched.finish);
@@ -103,8 +107,9 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
   }
   sched.message += fmt::format(
       "; the configuration search from step {} ({} robots unfinished) ran "
-      "{} stages, {} nodes, and ended {} with {} robots unfinished",
-      report.from_step, report.unfinished, report.stages, report.stats.nodes, to_string(report.status), left);
+      "{} stages, {} nodes, and ended {}{} with {} robots unfinished",
+      report.from_step, report.unfinished, report.stages, report.stats.nodes, to_string(report.status),
+      out_of_share ? " at its share of the time left" : "", left);
   if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
 }
 
@@ -243,7 +248,7 @@ ScheduleResult prioritize(const RoutingGraph& graph, const Instance& inst, const
 ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
                                    std::vector<std::vector<Cell>> routes, FinishReport& report,
-                                   const std::function<bool(std::size_t)>& skip_search) {
+                                   const std::function<bool(std::size_t)>& skip_search, double search_share) {
   SchedulerOptions so = options.scheduler;
   so.variant = options.variant;
   so.rho = options.rho;
@@ -254,7 +259,7 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
   ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
   if (sched.status == PlanStatus::kNoProgress && options.finish_with_search &&
       !(skip_search && skip_search(static_cast<std::size_t>(count_unfinished(sched))))) {
-    finish_by_search(store, graph, inst, options, stop, sched, report);
+    finish_by_search(store, graph, inst, options, stop, sched, report, search_share);
   }
   return sched;
 }
@@ -320,7 +325,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
             ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
             : schedule_and_finish(store, graph, inst, a, stop,
                                   a.avoid_goals && stay ? routes.refined : routes.raw, report,
-                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{});
+                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
+                                  k + 1 < attempts ? options.search_time_share : 1.0);
     report.attempt = k;
     ++res.metrics.attempts;
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {

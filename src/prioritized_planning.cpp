@@ -116,20 +116,13 @@ SearchLimits search_limits(const RoutingGraph& graph, const PrioritizedOptions& 
   return limits;
 }
 
-// `stop` with its deadline moved to `share` of the time it leaves after `now`.
-Termination share_of(const Termination& stop, double share, std::chrono::steady_clock::time_point now) {
-  if (!stop.deadline() || !(share < 1)) return stop;
-  const double left = std::chrono::duration<double>(*stop.deadline() - now).count();
-  return Termination(std::max(left * std::max(share, 0.0), 1e-9), stop.max_steps(), now);
-}
-
 }  // namespace
 
 PrioritizedReport plan_prioritized(const RoutingGraph& graph, const Instance& inst,
                                    const PrioritizedOptions& options, const Termination& stop,
                                    std::vector<std::vector<Cell>>& paths) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Termination own = share_of(stop, options.time_share, t0);
+  const Termination own = stop.share_of_left(options.time_share, t0);
   PrioritizedReport report;
   report.used = true;
   const MoveTable moves(graph);

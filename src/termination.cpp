@@ -1,5 +1,7 @@
 #include "tracs/termination.hpp"
 
+#include <algorithm>
+
 namespace tracs {
 
 std::string_view to_string(PlanStatus s) {
@@ -29,6 +31,14 @@ Termination::Termination(double time_limit_s, std::int64_t max_steps, Clock::tim
     deadline_ =
         start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
   }
+}
+
+Termination Termination::share_of_left(double share, Clock::time_point now) const {
+  if (!deadline_ || !(share < 1)) return *this;
+  Termination t = *this;
+  const auto left = *deadline_ > now ? *deadline_ - now : Clock::duration::zero();
+  t.deadline_ = now + std::chrono::duration_cast<Clock::duration>(left * std::max(share, 0.0));
+  return t;
 }
 
 std::optional<PlanStatus> Termination::check(std::int64_t step) const {

@@ -117,6 +117,21 @@ TEST(Limits, HugeOrOddTimeLimitsMeanNoDeadline) {
   EXPECT_EQ(r.code, 0) << r.output;
 }
 
+TEST(Limits, AShareOfTheTimeLeftMovesOnlyTheDeadline) {
+  const auto now = Termination::Clock::now();
+  const Termination t(10.0, 77, now - std::chrono::seconds(2));  // 8 s left
+  const Termination half = t.share_of_left(0.5, now);
+  ASSERT_TRUE(half.deadline().has_value());
+  EXPECT_EQ(*half.deadline(), now + std::chrono::seconds(4));
+  EXPECT_EQ(half.max_steps(), 77);
+  EXPECT_EQ(*t.share_of_left(1.0, now).deadline(), *t.deadline());
+  EXPECT_EQ(*t.share_of_left(0.0, now).deadline(), now);
+  EXPECT_EQ(*t.share_of_left(std::numeric_limits<double>::quiet_NaN(), now).deadline(), *t.deadline());
+  EXPECT_FALSE(Termination(0, 5).share_of_left(0.5).deadline().has_value());  // none stays none
+  const Termination past(1.0, 0, now - std::chrono::seconds(2));
+  EXPECT_TRUE(past.share_of_left(0.5, now).time_up());
+}
+
 TEST(Limits, ExpiredDeadlineInterruptsGraphConstruction) {
   const Grid grid = read_map(kMap);
   const Termination past(1.0, 0, Termination::Clock::now() - std::chrono::seconds(2));

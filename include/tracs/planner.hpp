@@ -52,6 +52,11 @@ struct PlanOptions {
   // the configuration it reached (lacam.hpp), under the same deadline and step limit.
   bool finish_with_search = true;
   LacamOptions lacam;  // its variant is taken from above
+  // stay: the finishing search of a scheduler attempt that is not the last may use this share
+  // of the time left (1: all of it); the attempts after it get the rest. Stress seed 1390 (140
+  // robots, 532 cells): the first attempt's search (6,911 configurations) took all of the 10 s
+  // that prioritized planning needs 0.5 s of.
+  double search_time_share = 0.5;
   // With the search behind it, the scheduler's livelock bound (steps without a new robot
   // finished) is this many steps instead of 8 x (width + height) + 512; 0 keeps that. Handing
   // over early keeps the scheduler's slow tail out of the plan (warehouse-10-20-10-2-1, N=500,

@@ -31,6 +31,10 @@ class Termination {
     return t;
   }
   std::optional<Clock::time_point> deadline() const { return deadline_; }
+  // The same step limit with the deadline at `share` (0..1) of the time left after `now`: for
+  // a phase that must leave the rest to the ones after it. Without a deadline, or with a share
+  // of 1 or more, the same condition.
+  Termination share_of_left(double share, Clock::time_point now = Clock::now()) const;
 
  private:
   std::optional<Clock::time_point> deadline_;
