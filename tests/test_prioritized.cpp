@@ -73,6 +73,14 @@ TEST(Prioritized, EndsWithEveryRobotAtItsStartWhenABoundStopsIt) {
   EXPECT_LT(rep.most_planned, inst.size());
   unmoved(paths);
 
+  PrioritizedOptions per_cell;  // 1 state per robot and cell: 21 x 132 = 2,772 states in all
+  per_cell.per_robot_cell = 1;
+  rep = plan_prioritized(bg.graph, inst, per_cell, Termination(60, 2000), paths);
+  EXPECT_EQ(rep.status, PlanStatus::kNoProgress);
+  EXPECT_GE(rep.expanded, inst.size() * bg.graph.grid().free_count());
+  EXPECT_LT(rep.expanded, 2 * inst.size() * bg.graph.grid().free_count());
+  unmoved(paths);
+
   const Termination past(1e-9, 2000);  // the deadline has passed before the first search
   while (!past.time_up()) {
   }
