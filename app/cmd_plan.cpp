@@ -181,7 +181,7 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--attempts", args->options.attempts,
                   "stay: attempts before giving up, 1 to 7: the scheduler, staging through holding cells, "
-                  "three scheduler runs with one setting changed each, prioritized planning, then safe "
+                  "prioritized planning, three scheduler runs with one setting changed each, then safe "
                   "parking from the start")
       ->check(CLI::Range(1, 7))
       ->capture_default_str();

@@ -128,10 +128,10 @@ void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Inst
 enum class Attempt {
   kScheduler,
   kStaging,
+  kPrioritized,
   kLookahead,
   kNoGoalAvoidance,
   kParkPenalty,
-  kPrioritized,
   kParking
 };
 constexpr std::array<Attempt, 7> kAttemptOrder = {

@@ -63,9 +63,9 @@ struct PlanOptions {
   // random-1..25: 24 solved either way, median flowtime/LB 2.46 with 256 against 2.85).
   int handover_steps = 256;
   // stay: when scheduler + search end unsolved, up to this many attempts in all (planner.cpp,
-  // kAttemptOrder): staging through holding cells (staging.hpp), three more scheduler runs,
-  // each with one setting changed, prioritized planning (prioritized_planning.hpp), then safe
-  // parking from the start (parking_pibt.hpp) with the search behind it. In a dense fleet
+  // kAttemptOrder): staging through holding cells (staging.hpp), prioritized planning
+  // (prioritized_planning.hpp), three more scheduler runs, each with one setting changed, then
+  // safe parking from the start (parking_pibt.hpp) with the search behind it. In a dense fleet
   // staging comes first (StagingOptions::first_density). 1: no retry, at most 7.
   int attempts = 7;
   bool stage = true;  // the staging attempt (off: skipped)
