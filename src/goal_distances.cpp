@@ -5,6 +5,13 @@
 
 namespace tracs {
 
+std::vector<std::int32_t> MoveTable::ids(std::span<const Cell> cells) const {
+  std::vector<std::int32_t> d;
+  d.reserve(cells.size());
+  for (Cell c : cells) d.push_back(id(c));
+  return d;
+}
+
 MoveTable::MoveTable(const RoutingGraph& graph) {
   const Grid& grid = graph.grid();
   id_.assign(grid.size(), -1);

@@ -66,11 +66,7 @@ Search::Search(lacam::Store& store, const RoutingGraph& graph, const std::vector
     : stop_(&stop),
       opt_(options),
       moves_(graph),
-      goals_([&] {
-        std::vector<std::int32_t> g(goals.size());
-        for (std::size_t i = 0; i < goals.size(); ++i) g[i] = moves_.id(goals[i]);
-        return g;
-      }()),
+      goals_(moves_.ids(goals)),
       start_([&] {
         Config c(starts.size());
         for (std::size_t i = 0; i < starts.size(); ++i)

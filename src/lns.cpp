@@ -5,15 +5,6 @@
 #include <cstdlib>
 
 namespace tracs::improve_detail {
-namespace {
-
-std::vector<std::int32_t> dense_goals(const MoveTable& moves, const Instance& inst) {
-  std::vector<std::int32_t> g;
-  for (Cell c : inst.goals) g.push_back(moves.id(c));
-  return g;
-}
-
-}  // namespace
 
 Lns::Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
          std::int32_t horizon, std::uint64_t seed, std::size_t distance_bytes)
@@ -24,7 +15,7 @@ Lns::Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const I
       rng_(seed),
       occ_(moves.size()),
       search_(moves),
-      dist_(moves, dense_goals(moves, inst)) {
+      dist_(moves, moves.ids(inst.goals)) {
   dist_.set_memory_bound(distance_bytes);
 }
 
@@ -60,13 +51,7 @@ std::int64_t Lns::flowtime() const {
   return s;
 }
 
-std::vector<std::vector<Cell>> Lns::paths() const {
-  std::vector<std::vector<Cell>> out(paths_.size());
-  for (std::size_t i = 0; i < paths_.size(); ++i) {
-    for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
-  }
-  return out;
-}
+std::vector<std::vector<Cell>> Lns::paths() const { return cell_paths(moves_, paths_); }
 
 bool Lns::iterate(ImproveReport& report) {
   Choice choice;

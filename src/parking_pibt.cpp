@@ -151,12 +151,7 @@ ParkingReport park_with_pibt(const RoutingGraph& graph, const std::vector<Cell>&
     return rep;
   }
   rep.used = true;
-  std::vector<std::int32_t> s(n), g(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    s[i] = moves.id(starts[i]);
-    g[i] = moves.id(goals[i]);
-  }
-  parking::SafeParking run(moves, std::move(s), std::move(g), options);
+  parking::SafeParking run(moves, moves.ids(starts), moves.ids(goals), options);
   for (std::size_t i = 0; i < n; ++i) paths[i].push_back(starts[i]);
   // Bounded: every stall_steps steps at least one more robot is released, at most n times.
   std::int64_t t = 0, last_release = 0;

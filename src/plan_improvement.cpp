@@ -16,8 +16,8 @@ namespace {
 
 using improve_detail::Choice;
 using improve_detail::DensePath;
-using improve_detail::kForever;
 using improve_detail::Lns;
+using improve_detail::search_horizon;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kTraceMs = 50;  // the anytime profile's spacing
@@ -193,10 +193,7 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   const Clock::time_point t0 = Clock::now();
   ImproveReport report;
   const MoveTable moves(graph);
-  std::int32_t horizon = kForever - 1;
-  if (stop != nullptr && stop->max_steps() > 0) {
-    horizon = static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), horizon));
-  }
+  const std::int32_t horizon = search_horizon(stop);
   const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
   std::vector<std::unique_ptr<Lns>> lns;
   for (std::size_t j = 0; j < threads; ++j) {

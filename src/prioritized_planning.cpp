@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <numeric>
 #include <optional>
 
@@ -15,8 +14,10 @@
 namespace tracs {
 namespace {
 
+using improve_detail::cell_paths;
 using improve_detail::DensePath;
 using improve_detail::OccupancyTable;
+using improve_detail::search_horizon;
 using improve_detail::SearchLimits;
 using improve_detail::SpaceTimeSearch;
 
@@ -30,9 +31,9 @@ class Prioritizer {
       : moves_(moves),
         occ_(moves.size()),
         search_(moves),
-        dist_(moves, dense(moves, inst.goals)),
-        starts_(dense(moves, inst.starts)),
-        goals_(dense(moves, inst.goals)),
+        dist_(moves, moves.ids(inst.goals)),
+        starts_(moves.ids(inst.starts)),
+        goals_(moves.ids(inst.goals)),
         paths_(inst.size()),
         order_(inst.size()) {
     dist_.set_memory_bound(options.table_memory_mb << 20);
@@ -78,21 +79,9 @@ class Prioritizer {
 
   std::int32_t robot_at(std::size_t k) const { return order_[k]; }
 
-  void copy_paths(std::vector<std::vector<Cell>>& out) const {
-    out.assign(paths_.size(), {});
-    for (std::size_t i = 0; i < paths_.size(); ++i) {
-      for (std::int32_t v : paths_[i]) out[i].push_back(moves_.cell(v));
-    }
-  }
+  std::vector<std::vector<Cell>> paths() const { return cell_paths(moves_, paths_); }
 
  private:
-  static std::vector<std::int32_t> dense(const MoveTable& moves, const std::vector<Cell>& cells) {
-    std::vector<std::int32_t> d;
-    d.reserve(cells.size());
-    for (Cell c : cells) d.push_back(moves.id(c));
-    return d;
-  }
-
   const MoveTable& moves_;
   OccupancyTable occ_;
   SpaceTimeSearch search_;
@@ -104,15 +93,11 @@ class Prioritizer {
 
 SearchLimits search_limits(const RoutingGraph& graph, const PrioritizedOptions& options,
                            const Termination& stop) {
-  const Grid& grid = graph.grid();
-  const std::int64_t steps =
-      stop.max_steps() > 0 ? stop.max_steps() : 64LL * (grid.width() + grid.height()) + 1000;
   SearchLimits limits;
-  limits.horizon =
-      static_cast<std::int32_t>(std::min<std::int64_t>(steps, std::numeric_limits<std::int32_t>::max() / 2));
+  limits.horizon = search_horizon(&stop);
   limits.max_expansions = options.search_expansions > 0
                               ? options.search_expansions
-                              : std::max<std::size_t>(20'000, 4 * grid.free_count());
+                              : std::max<std::size_t>(20'000, 4 * graph.grid().free_count());
   return limits;
 }
 
@@ -144,7 +129,7 @@ PrioritizedReport plan_prioritized(const RoutingGraph& graph, const Instance& in
   }
   report.status = ended.value_or(PlanStatus::kSolved);
   if (report.status == PlanStatus::kSolved) {
-    pp.copy_paths(paths);
+    paths = pp.paths();
   } else {
     paths.assign(inst.size(), {});  // a valid plan that moves nobody
     for (std::size_t i = 0; i < inst.size(); ++i) paths[i].push_back(inst.starts[i]);

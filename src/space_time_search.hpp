@@ -8,6 +8,7 @@
 // again, so the robot can stay (SPEC §1, `stay`).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -15,8 +16,28 @@
 
 #include "occupancy_table.hpp"
 #include "tracs/goal_distances.hpp"
+#include "tracs/termination.hpp"
 
 namespace tracs::improve_detail {
+
+// The last step a path may end on under `stop`'s step limit (none, or no `stop`: the largest
+// step the occupancy table can hold).
+inline std::int32_t search_horizon(const Termination* stop) {
+  const std::int32_t most = kForever - 1;
+  if (stop == nullptr || stop->max_steps() <= 0) return most;
+  return static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), most));
+}
+
+// Dense paths (MoveTable ids) as grid cells.
+inline std::vector<std::vector<Cell>> cell_paths(const MoveTable& moves,
+                                                 const std::vector<DensePath>& dense) {
+  std::vector<std::vector<Cell>> out(dense.size());
+  for (std::size_t i = 0; i < dense.size(); ++i) {
+    out[i].reserve(dense[i].size());
+    for (std::int32_t v : dense[i]) out[i].push_back(moves.cell(v));
+  }
+  return out;
+}
 
 struct SearchLimits {
   std::int32_t horizon = 0;        // the path may not end after this step

@@ -19,7 +19,8 @@ class MoveTable {
   explicit MoveTable(const RoutingGraph& graph);
 
   std::int32_t size() const { return static_cast<std::int32_t>(cell_.size()); }
-  std::int32_t id(Cell c) const { return id_[c]; }  // -1 for blocked cells
+  std::int32_t id(Cell c) const { return id_[c]; }                   // -1 for blocked cells
+  std::vector<std::int32_t> ids(std::span<const Cell> cells) const;  // id() of each
   Cell cell(std::int32_t v) const { return cell_[v]; }
   std::span<const std::int32_t> out(std::int32_t v) const {
     return {out_.data() + 4 * static_cast<std::size_t>(v), out_count_[v]};

@@ -2,8 +2,8 @@
 // TRACS paper has no such stage). Robots are planned one at a time, in a priority order, each
 // by safe-interval path planning (src/space_time_search.hpp) along the routing graph's allowed
 // moves, around the fixed paths of the robots before it; a robot parks on its goal for good.
-// When a robot finds no path, the order is changed and planning starts again: the robot moves
-// to a random earlier place in the order (a seeded, deterministic choice). A randomized search
+// When a robot finds no path, it moves to a random earlier place in the order (a seeded,
+// deterministic choice) and planning goes on from that place. A randomized search
 // over priority orders in the spirit of Bennewitz, Burgard and Thrun ("Finding and optimizing
 // solvable priority schemes for decoupled path planning techniques for teams of mobile robots",
 // Robotics and Autonomous Systems, 2002); the step, the robot that failed to a random earlier
