@@ -303,9 +303,13 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     return true;
   };
   ScheduleResult best;
-  lacam::Store store;  // every search of this solve() reuses its blocks
+  lacam::Store store;        // every search of this solve() reuses its blocks
+  bool out_of_time = false;  // attempts (or the last search) left untried at the deadline
   for (int k = 0; k < attempts; ++k) {
-    if (k > 0 && stop.time_up()) break;
+    if (k > 0 && stop.time_up()) {
+      out_of_time = true;
+      break;
+    }
     const Attempt kind = order[static_cast<std::size_t>(k)];
     const std::optional<PlanOptions> changed = attempt_options(options, kind);
     if (!changed) continue;
@@ -329,6 +333,7 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
                                   k + 1 < attempts ? options.search_time_share : 1.0);
     report.attempt = k;
     ++res.metrics.attempts;
+    out_of_time |= sched.status == PlanStatus::kTimeLimit;  // kept below or not
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
       best = std::move(sched);
       res.metrics.finisher = report;
@@ -340,9 +345,20 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     }
   }
   // (After a search from the starts that ended on its node bound, too.)
-  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search &&
-      !stop.time_up()) {
-    search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
+  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search) {
+    if (stop.time_up()) {
+      out_of_time = true;
+    } else {
+      search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
+    }
+  }
+  // The best attempt may have stopped for want of progress, but the run stopped because the
+  // time ran out (in a later attempt, or before the rest could run): the status says so, and
+  // the best partial plan stays.
+  if (out_of_time && best.status == PlanStatus::kNoProgress) {
+    best.status = PlanStatus::kTimeLimit;
+    best.message = fmt::format("time_limit: {} s passed during the attempts; the best of them ended {}",
+                               options.time_limit_s, best.message);
   }
   return best;
 }

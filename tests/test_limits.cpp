@@ -182,6 +182,26 @@ TEST(Limits, ThreadedRoutingStopsAtTheDeadline) {
   }
 }
 
+// Stress seed 1221 (19 robots) is not solved in these few milliseconds: wherever the deadline
+// falls, in the attempt that is kept as the best or in one that is not, the run ends
+// time_limit, never no_progress, says so, and keeps the best attempt's partial plan.
+TEST(Limits, ADeadlineInAnAttemptThatIsNotKeptStillEndsTimeLimit) {
+  const Grid grid = read_map(kData + "/stress-1221.map");
+  const BuiltGraph built = build_routing_graph(grid);
+  const Instance inst = make_instance(grid, read_scen(kData + "/stress-1221.scen"), 19);
+  for (const double limit : {0.005, 0.01, 0.02, 0.03}) {
+    for (const bool last_search : {false, true}) {
+      PlanOptions opt;
+      opt.time_limit_s = limit;
+      opt.last_search = last_search;
+      const PlanResult res = solve(built, inst, opt);
+      EXPECT_EQ(res.status, PlanStatus::kTimeLimit) << limit << " s: " << res.message;
+      EXPECT_NE(res.message.find("time_limit"), std::string::npos) << res.message;
+      EXPECT_EQ(res.solution.paths.size(), inst.size()) << limit << " s";
+    }
+  }
+}
+
 TEST(Limits, CliTimeLimitEndsWithExitOneAndAStatusLine) {
   test::TempDir dir("limits-tl");
   const std::string js = dir.path("p.json");
