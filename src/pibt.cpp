@@ -26,7 +26,9 @@ Pibt::Pibt(const MoveTable& moves, GoalDistances& dist, std::vector<std::int32_t
       tie_(static_cast<std::size_t>(moves.size())),
       demand_(static_cast<std::size_t>(moves.size()), 0),
       way_(goals_.size()),
-      way_from_(goals_.size(), -1) {
+      way_from_(goals_.size(), -1),
+      counted_from_(goals_.size(), 0),
+      counted_at_(goals_.size(), kNotCounted) {
   for (double& t : tie_) t = rng_.uniform();
 }
 
@@ -70,30 +72,49 @@ bool Pibt::step(std::span<const std::int32_t> from,
 // Every robot off its goal follows its distances greedily to the goal; the cells passed (not
 // the goal itself) are in demand this step.
 void Pibt::mark_demand() {
-  if (++stamp_ == 0) {
-    std::fill(demand_.begin(), demand_.end(), 0);
-    stamp_ = 1;
-  }
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     const std::int32_t v = now_[i];
-    if (v == kGone || v == goals_[i]) continue;
-    auto& way = way_[i];
-    std::size_t from = 0;  // v is way_from_[i], or on the way traced from it
-    if (v != way_from_[i]) {
-      const auto at = std::find(way.begin(), way.end(), v);
-      if (at == way.end()) {
-        trace_way(i, v);
-      } else {
-        from = static_cast<std::size_t>(at - way.begin()) + 1;
-      }
+    if (v == counted_at_[i]) continue;  // counted for this cell already
+    counted_at_[i] = v;
+    const auto& way = way_[i];
+    if (v == kGone || v == goals_[i]) {
+      count_from(i, way.size());
+      continue;
     }
-    for (std::size_t k = from; k < way.size(); ++k) demand_[way[k]] = stamp_;
+    if (v == way_from_[i]) {
+      count_from(i, 0);
+      continue;
+    }
+    // Where v is on the way: mostly where the robot was last step, or one cell on.
+    const std::size_t last = counted_from_[i];
+    if (last >= 1 && last - 1 < way.size() && way[last - 1] == v) continue;
+    if (last < way.size() && way[last] == v) {
+      count_from(i, last + 1);
+      continue;
+    }
+    // Elsewhere: distances fall strictly along the way, so v's place is found by them.
+    const std::uint32_t d = dist_->get(i, v);
+    const auto at =
+        std::partition_point(way.begin(), way.end(), [&](std::int32_t u) { return dist_->get(i, u) > d; });
+    if (at == way.end() || *at != v) {
+      trace_way(i, v);
+    } else {
+      count_from(i, static_cast<std::size_t>(at - way.begin()) + 1);
+    }
   }
+}
+
+void Pibt::count_from(std::size_t i, std::size_t k) {
+  const auto& way = way_[i];
+  std::size_t& from = counted_from_[i];
+  for (; from < k; ++from) --demand_[way[from]];
+  for (; from > k; --from) ++demand_[way[from - 1]];
 }
 
 // Bounded: each hop lowers the distance; a penalty-weighted hop lowers it by more than 1.
 void Pibt::trace_way(std::size_t i, std::int32_t v) {
   auto& way = way_[i];
+  count_from(i, way.size());  // the old way no longer counts
   way.clear();
   way_from_[i] = v;
   std::uint32_t d = dist_->get(i, v);
@@ -112,6 +133,8 @@ void Pibt::trace_way(std::size_t i, std::int32_t v) {
     v = best;
     d = best_d;
   }
+  counted_from_[i] = way.size();
+  count_from(i, 0);
 }
 
 bool Pibt::push(std::int32_t i) {
@@ -130,7 +153,7 @@ bool Pibt::push(std::int32_t i) {
     // Onto a goal someone still has to pass: only when pushed (after staying, in the order) -
     // unless that someone is behind us, when waiting would only block it.
     const std::int32_t u = cand.cell[c];
-    if (u == goals_[i] && u != v && demand_[u] == stamp_ && demand_[v] != stamp_) cand.cost[c] = kDemanded;
+    if (u == goals_[i] && u != v && demand_[u] > 0 && demand_[v] == 0) cand.cost[c] = kDemanded;
   }
   std::array<std::size_t, 5> idx = rank_candidates(cand, occ_now_, tie_);
   const auto dist = [this](std::int32_t r, std::int32_t c) {

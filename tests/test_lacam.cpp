@@ -6,11 +6,13 @@
 #include <chrono>
 #include <thread>
 
+#include "planner_test_util.hpp"
 #include "scheduler_test_util.hpp"
 #include "tracs/goal_distances.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/pibt.hpp"
 #include "tracs/planner.hpp"
+#include "tracs/rng.hpp"
 #include "tracs/validator.hpp"
 #include "trap_maps.hpp"
 
@@ -158,6 +160,41 @@ TEST(Pibt, SwapLetsTwoRobotsPassInADeadEndCorridor) {
   const std::int64_t t = pibt_only(g, inst, true, 200);
   EXPECT_GE(t, 5);  // robot 1 needs 4 moves, robot 0 three and the detour round robot 1
   EXPECT_LE(t, 12);
+}
+
+// LaCAM asks PIBT for the step after configurations in any order, and PIBT keeps the cells on
+// the robots' ways to their goals counted from one call to the next. Whatever came before, a
+// step gives what a fresh PIBT gives from that configuration: 400 robots on
+// warehouse-10-20-10-2-1, 80 configurations of one PIBT run visited again in a shuffled order.
+TEST(Pibt, AStepDoesNotDependOnTheStepsBeforeIt) {
+  const auto data =
+      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 400);
+  const MoveTable moves(data.bg.graph);
+  std::vector<std::int32_t> goals = moves.ids(data.inst.goals), order(goals.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(i);
+  GoalDistances dist(moves, goals, 16);
+  Pibt pibt(moves, dist, goals, Variant::kStay, 7);
+  std::vector<Config> seen{moves.ids(data.inst.starts)};
+  Config next;
+  for (int t = 0; t < 80; ++t) {
+    ASSERT_TRUE(pibt.step(seen.back(), {}, order, next));
+    seen.push_back(next);
+  }
+  Rng rng(3);
+  for (std::size_t k = seen.size() - 1; k > 0; --k) std::swap(seen[k], seen[rng.below(k + 1)]);
+  std::size_t at_goal_next_to = 0;  // steps where some robot stands next to its goal
+  for (const Config& from : seen) {
+    Pibt fresh(moves, dist, goals, Variant::kStay, 7);  // distances are exact whoever asked first
+    Config expected;
+    const bool ok = fresh.step(from, {}, order, expected);
+    ASSERT_EQ(pibt.step(from, {}, order, next), ok);
+    EXPECT_EQ(next, expected);
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      const auto out = moves.out(from[i]);
+      at_goal_next_to += std::find(out.begin(), out.end(), goals[i]) != out.end();
+    }
+  }
+  EXPECT_GT(at_goal_next_to, 0u);  // the demand rule had cases to decide
 }
 
 TEST(Lacam, SingleRobotDrivesRoundTheRing) {

@@ -46,7 +46,8 @@ class Pibt {
  private:
   bool push(std::int32_t i);  // PIBT for robot i; true when it found a cell
   void clear();
-  void mark_demand();  // stay: cells on the robots' greedy ways to their goals
+  void mark_demand();                             // stay: cells on the robots' greedy ways to their goals
+  void count_from(std::size_t i, std::size_t k);  // robot i's way counted from its k-th cell
   void trace_way(std::size_t i, std::int32_t v);
 
   const MoveTable* moves_;
@@ -59,12 +60,18 @@ class Pibt {
   std::vector<std::int32_t> now_, next_;          // per robot: cell, -1 if none (yet)
   std::vector<std::int32_t> touched_;             // cells to clear before the next step
   std::vector<double> tie_;                       // per dense cell: random tie-breaker
-  std::vector<std::uint32_t> demand_;             // per dense cell: stamp of the last mark
-  // Per robot: its greedy way from way_from_ (cells after it, up to before the goal). The way
-  // from a cell never changes, and a robot mostly moves along it, so it is traced once.
+  // Per dense cell: how many robots' greedy ways pass it this step.
+  std::vector<std::int32_t> demand_;
+  // Per robot: its greedy way from way_from_ (cells after it, up to before the goal), and
+  // counted_from_, the first cell of it counted in demand_ (way size: none). The way from a cell
+  // never changes and a robot mostly moves along it, so it is traced once, and a step moves the
+  // counted part by the robot's few cells instead of marking every way again (LaCAM calls
+  // step() for configurations in any order; each robot's change is applied, however far).
   std::vector<std::vector<std::int32_t>> way_;
   std::vector<std::int32_t> way_from_;
-  std::uint32_t stamp_ = 0;
+  std::vector<std::size_t> counted_from_;
+  std::vector<std::int32_t> counted_at_;  // per robot: the cell counted for (kNotCounted: none)
+  static constexpr std::int32_t kNotCounted = -2;
 };
 
 }  // namespace tracs
