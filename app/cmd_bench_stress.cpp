@@ -32,13 +32,15 @@ void add_stress_bench(CLI::App& bench, Runner& run) {
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_flag("--irregular", o->irregular,
+                "Roughen each warehouse: shelf blocks removed or grown, pillars that make dead ends");
   cmd->callback([&run, o, out] {
     run = [o, out] {
       o->out_dir = *out;
       o->command_line = fmt::format(
           "tracs bench stress --count {} --seed {} --time-limit {} "
-          "--max-density {} --out {}",
-          o->count, o->seed, o->time_limit_s, o->max_density, *out);
+          "--max-density {}{} --out {}",
+          o->count, o->seed, o->time_limit_s, o->max_density, o->irregular ? " --irregular" : "", *out);
       const harness::StressSummary s = harness::run_stress(*o);
       std::cout << fmt::format(
           "stress: {} runs: solved {} unsolved {} invalid {} crashed {} hung {} error {} "

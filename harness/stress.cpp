@@ -13,6 +13,7 @@
 #include "plan_check.hpp"
 #include "planner_run.hpp"
 #include "protocol_common.hpp"
+#include "rough_layout.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
@@ -127,16 +128,18 @@ void write_summary(const StressOptions& o, const StressSummary& s, double second
   std::string md = "# Stress runs\n\n";
   md += fmt::format("Command: `{}`\n\n", o.command_line.empty() ? "(library call)" : o.command_line);
   md += fmt::format(
-      "{} runs, seeds {}..{}, per-run time limit {} s, N up to {:.0f}% of the free "
+      "{} runs, seeds {}..{}, {}per-run time limit {} s, N up to {:.0f}% of the free "
       "cells; {:.0f} s in total.\n\n",
-      s.runs, o.seed, o.seed + o.count - 1, o.time_limit_s, o.max_density * 100, seconds);
+      s.runs, o.seed, o.seed + o.count - 1, o.irregular ? "roughened warehouses, " : "", o.time_limit_s,
+      o.max_density * 100, seconds);
   md += "| solved | unsolved | invalid | crashed | hung | error |\n|---:|---:|---:|---:|---:|---:|\n";
   md += fmt::format("| {} | {} | {} | {} | {} | {} |\n\n", s.solved, s.unsolved, s.invalid, s.crashed, s.hung,
                     s.errors);
-  md +=
-      "Unsolved seeds (map and scen in unsolved/; repeat one with `tracs bench stress --count 1 --seed SEED "
-      "--out DIR`): " +
-      seed_list(s.unsolved_seeds) + "\n\n";
+  md += fmt::format(
+      "Unsolved seeds (map and scen in unsolved/; repeat one with `tracs bench stress --count 1 --seed "
+      "SEED{} "
+      "--out DIR`): {}\n\n",
+      o.irregular ? " --irregular" : "", seed_list(s.unsolved_seeds));
   md +=
       "Failed seeds (invalid, crashed, hung; map and scen in failures/): " + seed_list(s.failed_seeds) + "\n";
   write_text(o.out_dir / "summary.md", md);
@@ -144,10 +147,16 @@ void write_summary(const StressOptions& o, const StressSummary& s, double second
 
 }  // namespace
 
-StressCase stress_case(std::uint64_t seed, double max_density) {
+Grid stress_grid(const StressCase& c) {
+  Grid g = generate_warehouse(c.layout);
+  return c.irregular ? roughen(g, c.seed) : g;
+}
+
+StressCase stress_case(std::uint64_t seed, double max_density, bool irregular) {
   Rng rng(seed ^ 0x5eed5eed5eedULL);
   StressCase c;
   c.seed = seed;
+  c.irregular = irregular;
   // Layouts without border, workstations or cross aisles can split into several regions (or
   // have no free cell): robots live in the largest one, so its size caps N; redraw when it
   // holds fewer than 4 cells.
@@ -155,7 +164,7 @@ StressCase stress_case(std::uint64_t seed, double max_density) {
   for (int attempt = 0; region < 4; ++attempt) {
     if (attempt == 1000) throw std::logic_error("stress_case: no usable layout drawn");
     c.layout = random_layout(rng);
-    const Components comp = connected_components(generate_warehouse(c.layout));
+    const Components comp = connected_components(stress_grid(c));
     const std::int32_t largest = comp.largest();
     region = largest < 0 ? 0 : static_cast<std::size_t>(comp.size[largest]);
   }
@@ -177,10 +186,11 @@ StressCase stress_case(std::uint64_t seed, double max_density) {
 
 StressSummary run_stress(const StressOptions& o) {
   std::filesystem::create_directories(o.out_dir / "plans");
-  CsvWriter csv(o.out_dir / "stress.csv",
-                {"seed", "width", "height", "free_cells", "n", "variant", "rho", "headway", "k", "reorder",
-                 "improve", "outcome", "planner_status", "robots_at_goal", "makespan", "flowtime", "wall_ms",
-                 "peak_rss_mb", "message"});
+  CsvWriter csv(
+      o.out_dir / "stress.csv",
+      {"seed",           "width",    "height",   "free_cells", "n",           "variant", "rho",
+       "headway",        "k",        "reorder",  "improve",    "irregular",   "outcome", "planner_status",
+       "robots_at_goal", "makespan", "flowtime", "wall_ms",    "peak_rss_mb", "message"});
   StressSummary sum;
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
@@ -188,8 +198,8 @@ StressSummary run_stress(const StressOptions& o) {
       std::chrono::milliseconds(static_cast<std::int64_t>(kill_after_s(o.time_limit_s) * 1000.0));
   for (std::size_t i = 0; i < o.count; ++i) {
     const std::uint64_t seed = o.seed + i;
-    const StressCase c = stress_case(seed, o.max_density);
-    const Grid grid = generate_warehouse(c.layout);
+    const StressCase c = stress_case(seed, o.max_density, o.irregular);
+    const Grid grid = stress_grid(c);
     const Instance inst = random_instance(grid, c.n, seed);
     const Variant v = c.options.variant;
     const auto plan_file =
@@ -219,14 +229,26 @@ StressSummary run_stress(const StressOptions& o) {
     }
     const bool failed = r.outcome != "solved" && r.outcome != "unsolved";
     if (!failed) std::filesystem::remove(plan_file, ec);  // failures keep their plan
-    csv.append({std::to_string(seed), std::to_string(grid.width()), std::to_string(grid.height()),
-                std::to_string(grid.free_count()), std::to_string(c.n), std::string(to_string(v)),
-                fmt::format("{:.3f}", c.options.rho), std::to_string(c.options.headway),
-                std::to_string(c.options.router.k), c.options.reorder ? "1" : "0",
-                c.options.improve ? std::to_string(c.options.improvement.threads) : "0", r.outcome,
-                r.planner_status, std::to_string(r.robots_at_goal), std::to_string(r.makespan),
-                std::to_string(r.flowtime), fmt::format("{:.1f}", child.wall_ms),
-                fmt::format("{:.1f}", child.peak_rss_mb), r.message.substr(0, 300)});
+    csv.append({std::to_string(seed),
+                std::to_string(grid.width()),
+                std::to_string(grid.height()),
+                std::to_string(grid.free_count()),
+                std::to_string(c.n),
+                std::string(to_string(v)),
+                fmt::format("{:.3f}", c.options.rho),
+                std::to_string(c.options.headway),
+                std::to_string(c.options.router.k),
+                c.options.reorder ? "1" : "0",
+                c.options.improve ? std::to_string(c.options.improvement.threads) : "0",
+                c.irregular ? "1" : "0",
+                r.outcome,
+                r.planner_status,
+                std::to_string(r.robots_at_goal),
+                std::to_string(r.makespan),
+                std::to_string(r.flowtime),
+                fmt::format("{:.1f}", child.wall_ms),
+                fmt::format("{:.1f}", child.peak_rss_mb),
+                r.message.substr(0, 300)});
     const auto now = std::chrono::steady_clock::now();
     if (o.progress && (now - last > std::chrono::seconds(2) || i + 1 == o.count)) {
       last = now;

@@ -20,9 +20,10 @@ namespace tracs::harness {
 struct StressCase {
   std::uint64_t seed = 0;
   WarehouseLayout layout;
-  std::size_t n = 0;    // 1 .. max_density x free cells
-  PlanOptions options;  // variant, rho, headway, k drawn at random; reorder on odd seeds,
-                        // improve on every third
+  bool irregular = false;  // the warehouse roughened (stress_grid)
+  std::size_t n = 0;       // 1 .. max_density x free cells
+  PlanOptions options;     // variant, rho, headway, k drawn at random; reorder on odd seeds,
+                           // improve on every third
 };
 // Layout: shelves 2-12 x 1-3, aisles and cross aisles 1-3, 1-8 x 1-6 blocks, border 0-2,
 // workstations 0-6 per side, wall or not; rho in [0.1, 1], headway 0-3, k 1-6, either variant;
@@ -30,7 +31,12 @@ struct StressCase {
 // (PlanOptions::improve, 50 neighbourhoods: deterministic) on seeds = 2 mod 3, with two
 // searchers in parallel rounds on seeds = 5 mod 6. The CSV's `improve` column has the number
 // of searchers (0: no phase).
-StressCase stress_case(std::uint64_t seed, double max_density = 0.3);
+// With `irregular`, the warehouse is roughened (rough_layout.hpp: shelf blocks removed or
+// grown, pillars that make dead ends), from the same seed; the other draws are as without.
+StressCase stress_case(std::uint64_t seed, double max_density = 0.3, bool irregular = false);
+
+// The case's map: its warehouse, roughened when the case is irregular.
+Grid stress_grid(const StressCase& c);
 
 struct StressOptions {
   std::filesystem::path out_dir;  // stress.csv, summary.md, failures/
@@ -38,6 +44,7 @@ struct StressOptions {
   std::uint64_t seed = 1;      // run i uses seed + i
   double time_limit_s = 10.0;  // per run; the child is killed at kill_after_s(limit)
   double max_density = 0.3;
+  bool irregular = false;    // roughened warehouses (stress_case)
   bool progress = true;      // a progress line on stderr
   std::string command_line;  // recorded in summary.md
 };

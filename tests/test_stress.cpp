@@ -12,6 +12,7 @@
 
 #include "cli_run.hpp"
 #include "harness/csv_writer.hpp"
+#include "harness/rough_layout.hpp"
 #include "harness/stress.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/map_io.hpp"
@@ -97,6 +98,72 @@ TEST(Stress, EveryPlanValidNoCrashNoHangUnsolvedCounted) {
               static_cast<std::size_t>(std::stoull(t.rows[u - o.seed][t.column("free_cells")])));
   }
   EXPECT_TRUE(std::filesystem::exists(dir.path("out") + "/summary.md"));
+}
+
+// Free cells with exactly one free neighbour: the ends of dead ends.
+std::size_t dead_ends(const Grid& g) {
+  std::size_t n = 0;
+  for (Cell c = 0; c < static_cast<Cell>(g.size()); ++c) {
+    if (!g.is_free(c)) continue;
+    int free = 0;
+    for (Move m : kMoves) {
+      const Cell d = g.step(c, m);
+      free += d != kNoCell && g.is_free(d);
+    }
+    n += free == 1;
+  }
+  return n;
+}
+
+TEST(Stress, RoughenedWarehousesAreSeededKeepTheWallAndHaveDeadEnds) {
+  std::size_t changed = 0, ends_regular = 0, ends_rough = 0;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const harness::StressCase c = harness::stress_case(seed, 0.3, true);
+    EXPECT_TRUE(c.irregular);
+    const Grid g = harness::stress_grid(c);
+    const Grid again = harness::stress_grid(harness::stress_case(seed, 0.3, true));
+    const Grid regular = generate_warehouse(c.layout);
+    ASSERT_EQ(g.width(), regular.width());
+    ASSERT_EQ(g.height(), regular.height());
+    bool differs = false;
+    for (Cell v = 0; v < static_cast<Cell>(g.size()); ++v) {
+      EXPECT_EQ(g.is_free(v), again.is_free(v)) << seed;
+      differs |= g.is_free(v) != regular.is_free(v);
+      const Point p = g.point(v);
+      const bool edge = p.x == 0 || p.y == 0 || p.x == g.width() - 1 || p.y == g.height() - 1;
+      if (edge && !regular.is_free(v)) {
+        EXPECT_FALSE(g.is_free(v)) << seed;  // the wall stays
+      }
+    }
+    changed += differs;
+    ends_regular += dead_ends(regular);
+    ends_rough += dead_ends(g);
+    const Components comp = connected_components(g);
+    ASSERT_GE(comp.largest(), 0);
+    EXPECT_LE(c.n, std::max<std::size_t>(1, static_cast<std::size_t>(comp.size[comp.largest()]) * 3 / 10));
+    EXPECT_EQ(c.options.variant, harness::stress_case(seed).options.variant);  // the other draws
+  }
+  EXPECT_GE(changed, 90u);
+  EXPECT_GT(ends_rough, 2 * ends_regular + 100);
+}
+
+// The stress runner on roughened warehouses: irregular blocks and dead ends, the same verdicts.
+TEST(Stress, RoughenedWarehousesEveryPlanValidNoCrashNoHang) {
+  test::TempDir dir("stress-rough");
+  harness::StressOptions o;
+  o.out_dir = dir.path("out");
+  o.count = std::max<std::size_t>(1, stress_count() / 4);
+  o.seed = 1;
+  o.time_limit_s = 20;
+  o.irregular = true;
+  o.progress = false;
+  const harness::StressSummary s = harness::run_stress(o);
+  EXPECT_EQ(s.runs, o.count);
+  EXPECT_TRUE(s.clean()) << s.invalid << " invalid, " << s.crashed << " crashed, " << s.hung << " hung";
+  EXPECT_GT(s.solved, o.count / 2);
+  const harness::CsvTable t = harness::read_csv(dir.path("out") + "/stress.csv");
+  ASSERT_EQ(t.rows.size(), o.count);
+  for (const auto& row : t.rows) EXPECT_EQ(row[t.column("irregular")], "1");
 }
 
 TEST(Stress, CliRunsAndReportsCounts) {
