@@ -13,6 +13,7 @@
 #include "tracs/grid_search.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
+#include "tracs/rough_layout.hpp"
 #include "tracs/scen_io.hpp"
 #include "tracs/warehouse_generator.hpp"
 
@@ -27,6 +28,7 @@ struct WarehouseArgs {
   std::optional<int> shelf_length, shelf_depth, aisle_width, cross_aisle_width, block_rows, block_cols,
       border, workstation_left, workstation_right, workstation_width;
   bool no_wall = false;
+  std::optional<std::uint64_t> roughen;  // seed of the roughening (rough_layout.hpp)
 };
 
 int run_generate_warehouse(const WarehouseArgs& a) {
@@ -61,6 +63,7 @@ int run_generate_warehouse(const WarehouseArgs& a) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitBadInput;
   }
+  if (a.roughen) grid = roughen(grid, *a.roughen);
   write_file_atomic(a.out, [&](std::ostream& os) { write_map(os, grid); });
   const Components comp = connected_components(grid);
   std::cout << fmt::format("wrote {}: height {} x width {}, {} free cells, {} free region{}\n", a.out,
@@ -121,6 +124,10 @@ void add_warehouse(CLI::App& gen, Runner& run) {
   cmd->add_option("--workstation-right", a->workstation_right,
                   fmt::format("{} (default {})", "open area at the right", d.workstation_right));
   cmd->add_flag("--no-wall", a->no_wall, "no ring of blocked cells around the map");
+  cmd->add_option("--roughen", a->roughen,
+                  "irregular layout from this seed: shelf blocks removed or grown, pillars that make "
+                  "dead ends (as bench stress --irregular)")
+      ->check(unsigned_integer());
   cmd->callback([a, &run] { run = [a] { return run_generate_warehouse(*a); }; });
 }
 

@@ -16,7 +16,6 @@ add_library(tracs_bench_harness STATIC
   protocol_movingai.cpp
   protocol_traffic.cpp
   run_record.cpp
-  rough_layout.cpp
   run_session.cpp
   stress.cpp
   tracs_child.cpp

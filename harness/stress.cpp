@@ -13,11 +13,11 @@
 #include "plan_check.hpp"
 #include "planner_run.hpp"
 #include "protocol_common.hpp"
-#include "rough_layout.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
 #include "tracs/rng.hpp"
+#include "tracs/rough_layout.hpp"
 #include "tracs/scen_io.hpp"
 #include "tracs_child.hpp"
 

@@ -31,7 +31,7 @@ struct StressCase {
 // (PlanOptions::improve, 50 neighbourhoods: deterministic) on seeds = 2 mod 3, with two
 // searchers in parallel rounds on seeds = 5 mod 6. The CSV's `improve` column has the number
 // of searchers (0: no phase).
-// With `irregular`, the warehouse is roughened (rough_layout.hpp: shelf blocks removed or
+// With `irregular`, the warehouse is roughened (tracs/rough_layout.hpp: shelf blocks removed or
 // grown, pillars that make dead ends), from the same seed; the other draws are as without.
 StressCase stress_case(std::uint64_t seed, double max_density = 0.3, bool irregular = false);
 

@@ -39,6 +39,7 @@ add_library(tracs
   planner.cpp
   planner_staging.cpp
   prioritized_planning.cpp
+  rough_layout.cpp
   routing_graph.cpp
   scen_io.cpp
   scheduler_admission.cpp

@@ -12,7 +12,6 @@
 
 #include "cli_run.hpp"
 #include "harness/csv_writer.hpp"
-#include "harness/rough_layout.hpp"
 #include "harness/stress.hpp"
 #include "tracs/grid_search.hpp"
 #include "tracs/map_io.hpp"

@@ -10,6 +10,7 @@
 #include "tracs/grid_search.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/map_io.hpp"
+#include "tracs/rough_layout.hpp"
 #include "tracs/scen_io.hpp"
 #include "tracs/warehouse_generator.hpp"
 
@@ -146,6 +147,33 @@ TEST(CliGenerate, LayoutOptionsOverrideThePreset) {
   EXPECT_EQ(g.width(), l.width());
   EXPECT_EQ(g.height(), l.height());
   EXPECT_EQ(g.free_count(), expected_free(l));
+}
+
+// --roughen SEED: the same layout made irregular (rough_layout.hpp), the same map for a seed,
+// another for another seed, and the wall ring kept.
+TEST(CliGenerate, RoughenMakesAnIrregularLayoutFromItsSeed) {
+  TempDir dir("generate-rough");
+  const std::string plain = dir.path("plain.map"), a = dir.path("a.map"), b = dir.path("b.map"),
+                    c = dir.path("c.map");
+  const std::string layout = "generate warehouse --block-rows 4 --block-cols 3 --workstation-width 5";
+  ASSERT_EQ(run_cli(layout + " -o " + plain).code, 0);
+  ASSERT_EQ(run_cli(layout + " --roughen 3 -o " + a).code, 0);
+  ASSERT_EQ(run_cli(layout + " --roughen 3 -o " + b).code, 0);
+  ASSERT_EQ(run_cli(layout + " --roughen 4 -o " + c).code, 0);
+  EXPECT_EQ(slurp(a), slurp(b));
+  EXPECT_NE(slurp(a), slurp(c));
+  EXPECT_NE(slurp(a), slurp(plain));
+  const Grid g = read_map(a), p = read_map(plain);
+  ASSERT_EQ(g.width(), p.width());
+  ASSERT_EQ(g.height(), p.height());
+  for (int x = 0; x < g.width(); ++x) {
+    EXPECT_FALSE(g.is_free(Point{x, 0}));
+    EXPECT_FALSE(g.is_free(Point{x, g.height() - 1}));
+  }
+  const Grid r = roughen(p, 3);  // the library call gives the same map
+  for (Cell v = 0; v < static_cast<Cell>(g.size()); ++v) ASSERT_EQ(g.is_free(v), r.is_free(v));
+  EXPECT_EQ(run_cli(layout + " --roughen -1 -o " + dir.path("bad.map")).code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("bad.map")));
 }
 
 TEST(CliGenerate, BadInputWritesNothing) {

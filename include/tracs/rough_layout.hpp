@@ -1,15 +1,16 @@
-// Irregular warehouses for the stress runner (issue 4's "layouts you have not seen": irregular
-// blocks and dead ends). The generator's warehouses are regular: every shelf block alike, every
-// aisle open end to end. Roughening one removes some shelf blocks (open areas of odd shapes),
-// grows others by random rectangles, and drops single blocked cells ("pillars"), which cut
-// one-cell aisles into dead ends and split corridors. The routing graph must cope with all of it.
+// Irregular warehouses (issue 4's "layouts you have not seen": irregular blocks and dead ends),
+// for `tracs bench stress --irregular` and `tracs generate warehouse --roughen SEED`. The generator's
+// warehouses are regular: every shelf block alike, every aisle open end to end. Roughening one removes some
+// shelf blocks (open areas of odd shapes), grows others by random rectangles, and drops single blocked cells
+// ("pillars"), which cut one-cell aisles into dead ends and split corridors. The routing graph must cope with
+// all of it.
 #pragma once
 
 #include <cstdint>
 
 #include "tracs/grid.hpp"
 
-namespace tracs::harness {
+namespace tracs {
 
 struct RoughLayout {
   double remove_block = 1.0 / 6;   // chance that a shelf block is taken away
@@ -22,4 +23,4 @@ struct RoughLayout {
 // map's edge) stays. May split the free cells into several regions.
 Grid roughen(const Grid& grid, std::uint64_t seed, const RoughLayout& rough = {});
 
-}  // namespace tracs::harness
+}  // namespace tracs

@@ -1,10 +1,10 @@
-#include "rough_layout.hpp"
+#include "tracs/rough_layout.hpp"
 
 #include <vector>
 
 #include "tracs/rng.hpp"
 
-namespace tracs::harness {
+namespace tracs {
 namespace {
 
 // Blocked 4-connected groups of cells that do not touch the map's edge (the shelf blocks);
@@ -79,4 +79,4 @@ Grid roughen(const Grid& grid, std::uint64_t seed, const RoughLayout& rough) {
   return Grid(grid.width(), grid.height(), std::move(free));
 }
 
-}  // namespace tracs::harness
+}  // namespace tracs
