@@ -1,5 +1,6 @@
 #include "tracs/rough_layout.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "tracs/rng.hpp"
@@ -45,6 +46,7 @@ std::vector<std::int32_t> shelf_blocks(const Grid& g, std::int32_t& count) {
 }  // namespace
 
 Grid roughen(const Grid& grid, std::uint64_t seed, const RoughLayout& rough) {
+  if (grid.size() == 0) return grid;  // nothing to draw cells from
   Rng rng(seed ^ 0x2b1c0ffee5ULL);
   std::int32_t blocks = 0;
   const std::vector<std::int32_t> label = shelf_blocks(grid, blocks);
@@ -57,10 +59,13 @@ Grid roughen(const Grid& grid, std::uint64_t seed, const RoughLayout& rough) {
   const auto inner = [&](Point p) {
     return p.x > 0 && p.y > 0 && p.x < grid.width() - 1 && p.y < grid.height() - 1;
   };
-  const int rects = static_cast<int>(rng.below(static_cast<std::uint64_t>(rough.rectangles_max) + 1));
+  // Out-of-range settings are clamped: no rectangles, sides of one cell, no pillars.
+  const auto side = static_cast<std::uint64_t>(std::max(1, rough.rectangle_side_max));
+  const int rects =
+      static_cast<int>(rng.below(static_cast<std::uint64_t>(std::max(0, rough.rectangles_max)) + 1));
   for (int r = 0; r < rects; ++r) {
-    const int w = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(rough.rectangle_side_max)));
-    const int h = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(rough.rectangle_side_max)));
+    const int w = 1 + static_cast<int>(rng.below(side));
+    const int h = 1 + static_cast<int>(rng.below(side));
     const int x0 = static_cast<int>(rng.below(static_cast<std::uint64_t>(grid.width())));
     const int y0 = static_cast<int>(rng.below(static_cast<std::uint64_t>(grid.height())));
     for (int y = y0; y < y0 + h; ++y) {
@@ -73,8 +78,8 @@ Grid roughen(const Grid& grid, std::uint64_t seed, const RoughLayout& rough) {
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
     if (free[c]) open.push_back(c);
   }
-  const auto pillars =
-      static_cast<std::size_t>(rng.uniform() * rough.pillar_share_max * static_cast<double>(open.size()));
+  const auto pillars = static_cast<std::size_t>(rng.uniform() * std::clamp(rough.pillar_share_max, 0.0, 1.0) *
+                                                static_cast<double>(open.size()));
   for (std::size_t k = 0; k < pillars && !open.empty(); ++k) free[open[rng.below(open.size())]] = 0;
   return Grid(grid.width(), grid.height(), std::move(free));
 }

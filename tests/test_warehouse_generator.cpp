@@ -176,6 +176,32 @@ TEST(CliGenerate, RoughenMakesAnIrregularLayoutFromItsSeed) {
   EXPECT_FALSE(std::filesystem::exists(dir.path("bad.map")));
 }
 
+TEST(RoughLayout, OddSettingsAreClampedAndAnEmptyGridStaysEmpty) {
+  EXPECT_EQ(roughen(Grid(), 1).size(), 0u);
+  WarehouseLayout l;
+  l.block_rows = 3;
+  l.block_cols = 3;
+  const Grid g = generate_warehouse(l);
+  RoughLayout none;
+  none.remove_block = 0;
+  none.rectangles_max = -3;  // as 0
+  none.rectangle_side_max = 0;
+  none.pillar_share_max = -1;  // as 0
+  const Grid same = roughen(g, 5, none);
+  ASSERT_EQ(same.size(), g.size());
+  for (Cell v = 0; v < static_cast<Cell>(g.size()); ++v) EXPECT_EQ(same.is_free(v), g.is_free(v));
+  RoughLayout all;
+  all.remove_block = 1;  // every shelf block goes: only the wall ring is left blocked
+  all.rectangles_max = 0;
+  all.pillar_share_max = 0;
+  const Grid open = roughen(g, 5, all);
+  for (Cell v = 0; v < static_cast<Cell>(g.size()); ++v) {
+    const Point p = g.point(v);
+    const bool edge = p.x == 0 || p.y == 0 || p.x == g.width() - 1 || p.y == g.height() - 1;
+    EXPECT_EQ(open.is_free(v), !edge) << p.x << "," << p.y;
+  }
+}
+
 TEST(CliGenerate, BadInputWritesNothing) {
   TempDir dir("generate-bad");
   const std::string out = dir.path("out.map");
