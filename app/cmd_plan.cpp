@@ -233,6 +233,10 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "nodes one acyclicity check of --reorder may visit before the switch is given up")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
       ->capture_default_str();
+  cmd->add_option("--reorder-retry", args->options.reordering.retry_steps,
+                  "steps after which a robot whose switch --reorder refused tries again")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
   auto* improve = cmd->add_option("--improve", args->options.improvement.time_s,
                                   "stay: then improve the plan by large neighbourhood search for SEC seconds "
                                   "(anytime, within --time-limit; every kept plan is valid)")

@@ -51,6 +51,7 @@ add_library(tracs
   solution.cpp
   space_time_search.cpp
   staging.cpp
+  switchable_order.cpp
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp

@@ -54,6 +54,30 @@ TEST(PlanReordering, AReadyRobotPassesAheadOfOneStillComing) {
   expect_valid(m.grid, paths);
 }
 
+TEST(PlanReordering, ARingThatTurnsInOneStepMovesAsOneAndTheRestStillSwitch) {
+  // The overtake above in rows 0-1, and four robots in a 2x2 ring in rows 2-3 that wait three
+  // steps and then all turn one cell clockwise in one step. The ring's waits form a cycle
+  // within that step; the order treats it as one unit, so the overtake still switches.
+  const Grid grid = testutil::grid_from({".....", ".....", ".....", "....."});
+  const auto c = [&](int x, int y) { return at(grid, x, y); };
+  const std::vector<Cell> ring = {c(0, 2), c(1, 2), c(1, 3), c(0, 3)};
+  std::vector<std::vector<Cell>> plan = {
+      {c(0, 0), c(1, 0), c(2, 0), c(3, 0), c(4, 0)},
+      {c(2, 1), c(2, 1), c(2, 1), c(2, 1), c(2, 1), c(2, 0), c(3, 0), c(3, 1)}};
+  for (std::size_t k = 0; k < 4; ++k) plan.push_back({ring[k], ring[k], ring[k], ring[(k + 1) % 4]});
+  expect_valid(grid, plan);
+  std::vector<std::vector<Cell>> paths = plan;
+  const ReorderReport report = reorder_plan(paths);
+  ASSERT_TRUE(report.improved);
+  EXPECT_EQ(report.switches, 2U);
+  EXPECT_EQ(report.flowtime_before, 4 + 7 + 4 * 3);
+  EXPECT_EQ(report.flowtime_after, 4 + 3 + 4 * 1);  // the ring turns at once
+  EXPECT_EQ(paths[1], (std::vector<Cell>{c(2, 1), c(2, 0), c(3, 0), c(3, 1)}));
+  for (std::size_t k = 0; k < 4; ++k)
+    EXPECT_EQ(paths[2 + k], (std::vector<Cell>{ring[k], ring[(k + 1) % 4]}));
+  expect_valid(grid, paths);
+}
+
 TEST(PlanReordering, KeepsNoPlanLongerThanTheStepLimit) {
   const Overtake m;
   const std::vector<std::vector<Cell>> plan = {
@@ -113,7 +137,7 @@ TEST(PlanReordering, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_FALSE(r.cut_short);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
-  // Measured: 190,412 -> 180,526 (-5.2%).
+  // Measured: 190,412 -> 182,348 (-4.2%; session 16, with the unordered check: 180,526).
   EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 97);
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);

@@ -6,8 +6,10 @@
 // When a robot is ready for its next cell but the robot ordered before it there has yet to
 // arrive, the two visits trade places, and so do their next visits for as long as both robots
 // take the same cells in a row (a robot that overtakes another in a lane must stay ahead of it
-// down the lane). A switch is kept only when the dependencies stay acyclic, checked by a
-// bounded depth-first search, so the replay cannot deadlock; a robot's last visit (it parks
+// down the lane). A switch is kept only when the dependencies stay acyclic, so the replay
+// cannot deadlock: the visits keep a topological order that each kept switch updates (Pearce
+// and Kelly's dynamic topological sort, src/switchable_order.hpp), and a check searches only
+// the visits placed between the two it orders, up to a budget. A robot's last visit (it parks
 // there under `stay`) is never moved ahead. Moves stay between the same cells, so allowed
 // moves stay allowed. Greedy switches can delay other robots, so the result is kept only
 // when its flowtime is lower.
@@ -25,8 +27,10 @@
 namespace tracs {
 
 struct ReorderOptions {
-  // Nodes one acyclicity check may visit before the switch is given up (0: the pass is off).
-  std::size_t check_budget = 4096;
+  // Visits one acyclicity check may search before the switch is given up (0: the pass is off).
+  // warehouse-10-20-10-2-1 random-1..5 at N = 1000, staged: 256, 1,024 and 4,096 take the
+  // flowtime down 5.2%, 5.3% and 4.8% in a median of 24, 23 and 28 ms.
+  std::size_t check_budget = 1024;
   // After a refused switch a robot tries again this many steps later: the dependencies that
   // refused it rarely change in fewer (warehouse-10-20-10-2-1, N = 1000, random-1 staged: 1
   // step 287 ms, 16 steps 93 ms, the same flowtime within 0.1%).
