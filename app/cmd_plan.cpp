@@ -33,6 +33,7 @@ struct PlanArgs {
   std::string finisher = "search";
   std::string last_search = "on";
   std::string staging = "on";
+  std::string hold_in_place = "on";
   std::string prioritized = "on";
   PlanOptions options;
   std::string text_out;
@@ -79,6 +80,8 @@ int run_plan(PlanArgs& args) {
   args.options.finish_with_search = args.finisher == "search";
   args.options.last_search = args.last_search == "on";
   args.options.stage = args.staging == "on";
+  args.options.staging.hold_in_place = args.hold_in_place != "off";
+  args.options.staging.first_beyond_lattice = args.hold_in_place == "first";
   args.options.prioritize = args.prioritized == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
@@ -224,6 +227,17 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "holding cells fit every robot (0: never first)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--hold-in-place", args->hold_in_place,
+                  "stay: when the holding cells are too few, robots hold their own goal or start (or "
+                  "a spare cell) in staging where blocking it cuts no way the plan needs; first: "
+                  "staging then may also go first in a dense fleet")
+      ->check(CLI::IsMember({"on", "off", "first"}))
+      ->capture_default_str();
+  cmd->add_option("--staging-wide-period", args->options.staging.wide_period,
+                  "stay: when the holding cells are too few, a street column in every this many "
+                  "instead of every 3 is tried too (0: not)")
+      ->check(CLI::Range(0, 64))
       ->capture_default_str();
   cmd->add_flag("--reorder", args->options.reorder,
                 "stay: replay the plan once more at the end, letting a robot that is ready pass a "

@@ -4,6 +4,7 @@ add_library(tracs
   atomic_file.cpp
   connectivity_repair.cpp
   cell_search.cpp
+  dominator_cuts.cpp
   edge_scheduler.cpp
   goal_avoidance.cpp
   goal_distances.cpp
@@ -12,6 +13,7 @@ add_library(tracs
   grid.cpp
   grid_connectivity.cpp
   grid_search.cpp
+  held_in_place.cpp
   hybrid_router.cpp
   input_error.cpp
   instance.cpp

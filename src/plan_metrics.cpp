@@ -125,6 +125,8 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
   j["staging"] = {{"used", st.used},
                   {"status", std::string(to_string(st.status))},
                   {"holding_cells", st.holding_cells},
+                  {"held_goals", st.held_goals},
+                  {"held_starts", st.held_starts},
                   {"forward_steps", st.forward_steps},
                   {"backward_steps", st.backward_steps},
                   {"route_length", st.route_length},

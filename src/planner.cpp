@@ -279,26 +279,50 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   const bool stay = options.variant == Variant::kStay;
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
-  std::optional<std::vector<Cell>> holding;  // staging's holding cells, made when first needed
-  auto holding_once = [&]() -> const std::vector<Cell>& {
-    if (!holding) holding = holding_cells(graph, options.staging.period);
+  // Staging's holding cells and their assignment, made when first needed; `regular`: the
+  // period lattice alone has a cell for every robot.
+  struct Holding {
+    std::vector<Cell> cells, assigned;
+    bool regular = false;
+  };
+  std::optional<Holding> holding;
+  auto holding_once = [&]() -> const Holding& {
+    if (!holding) {
+      const StagingOptions& so = options.staging;
+      Holding h;
+      h.cells = holding_cells(graph, so.period);
+      h.regular = h.cells.size() >= inst.size();
+      if (!h.regular && so.wide_period > so.period) {
+        std::vector<Cell> wide = holding_cells(graph, so.period, so.wide_period);
+        if (wide.size() > h.cells.size()) h.cells = std::move(wide);
+      }
+      h.assigned = assign_holding(graph, h.cells, inst, stop, so.hold_in_place);
+      holding = std::move(h);
+    }
     return *holding;
   };
-  // Staging can plan every robot: it is on, an attempt, and has a holding cell for each.
+  // Staging can plan every robot: it is on, an attempt, and has a cell for each.
   const auto staging_fits = [&] {
-    return stay && attempts > 1 && options.stage && holding_once().size() >= inst.size();
+    return stay && attempts > 1 && options.stage && !holding_once().assigned.empty();
   };
   const double density = static_cast<double>(inst.size()) /
                          static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
+  // Staging on the regular lattice alone (or beyond it, when StagingOptions::first_beyond_lattice).
+  const auto lattice_fits = [&] {
+    return staging_fits() && (holding_once().regular || options.staging.first_beyond_lattice);
+  };
   const bool stage_first =
-      options.staging.first_density > 0 && density >= options.staging.first_density && staging_fits();
+      options.staging.first_density > 0 && density >= options.staging.first_density && lattice_fits();
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);
+  // Beyond the lattice, prioritized planning first: on small layouts its plans are shorter
+  // (stress seeds 1-2,000: staged before it, 25 of 1,011 stay runs longer, median 2.6x).
+  if (!stage_first && staging_fits() && !lattice_fits()) std::swap(order[1], order[2]);
   // The first scheduler run hands a heavily unfinished end to staging, the next attempt,
   // instead of a finishing search that would fail (StagingOptions::search_unfinished).
   const std::size_t hand_over_above = options.staging.search_unfinished;
   const std::function<bool(std::size_t)> staging_takes_over = [&](std::size_t unfinished) {
-    if (hand_over_above == 0 || unfinished <= hand_over_above || !staging_fits()) return false;
+    if (hand_over_above == 0 || unfinished <= hand_over_above || !lattice_fits()) return false;
     res.metrics.staging.took_over_from = unfinished;
     return true;
   };
@@ -326,7 +350,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
         kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
         : kind == Attempt::kPrioritized ? prioritize(graph, inst, a, stop, res.metrics.prioritized)
         : kind == Attempt::kStaging
-            ? stage_and_plan(graph, inst, holding_once(), a, clock_start, stop, res.metrics.staging)
+            ? stage_and_plan(graph, inst, holding_once().cells, holding_once().assigned, a, clock_start, stop,
+                             res.metrics.staging)
             : schedule_and_finish(store, graph, inst, a, stop,
                                   a.avoid_goals && stay ? routes.refined : routes.raw, report,
                                   k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},

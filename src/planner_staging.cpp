@@ -35,11 +35,50 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
   return solve(graph, Instance{from, holding}, half);
 }
 
+// A half without the robots that hold their cell through it (still[i]): those cells are
+// blocked for the others, and those robots' paths are their one cell.
+PlanResult plan_half_without(const RoutingGraph& graph, const std::vector<Cell>& from,
+                             const std::vector<Cell>& to, const std::vector<std::uint8_t>& still,
+                             const PlanOptions& options, Clock::time_point clock_start) {
+  if (std::find(still.begin(), still.end(), 1) == still.end())
+    return plan_half(graph, from, to, options, clock_start);
+  const Grid& grid = graph.grid();
+  std::vector<std::uint8_t> free(grid.size(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free[c] = grid.is_free(c) ? 1 : 0;
+  std::vector<std::size_t> moving;
+  std::vector<Cell> f, t;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    if (still[i]) {
+      free[from[i]] = 0;
+      continue;
+    }
+    moving.push_back(i);
+    f.push_back(from[i]);
+    t.push_back(to[i]);
+  }
+  std::vector<std::uint8_t> moves = graph.move_mask();
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (!free[c] || d == kNoCell || !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
+    }
+  }
+  const RoutingGraph rest = RoutingGraph::from_moves(Grid(grid.width(), grid.height(), free), moves);
+  PlanResult r = plan_half(rest, f, t, options, clock_start);
+  if (r.status != PlanStatus::kSolved) return r;
+  std::vector<std::vector<Cell>> paths(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) paths[i] = {from[i]};
+  for (std::size_t k = 0; k < moving.size(); ++k) paths[moving[k]] = std::move(r.solution.paths[k]);
+  r.solution.paths = std::move(paths);
+  return r;
+}
+
 }  // namespace
 
 ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
-                              const std::vector<Cell>& holding, const PlanOptions& options,
-                              Clock::time_point clock_start, const Termination& stop, StagingReport& report) {
+                              const std::vector<Cell>& holding, const std::vector<Cell>& assigned,
+                              const PlanOptions& options, Clock::time_point clock_start,
+                              const Termination& stop, StagingReport& report) {
   const Clock::time_point t0 = Clock::now();
   report.used = true;
   ScheduleResult out;
@@ -52,18 +91,30 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
     return out;
   };
   report.holding_cells = holding.size();
-  if (holding.size() < inst.size()) {
-    return fail(PlanStatus::kNoProgress,
-                fmt::format("no_progress: staging found {} holding cells for {} robots", holding.size(),
-                            inst.size()));
+  if (assigned.empty() && holding.size() < inst.size()) {
+    return fail(
+        PlanStatus::kNoProgress,
+        fmt::format("no_progress: staging found {} holding cells for {} robots{}", holding.size(),
+                    inst.size(), options.staging.hold_in_place ? ", too few robots hold in place" : ""));
   }
-  const std::vector<Cell> assigned = assign_holding(graph, holding, inst, stop);
   if (stop.time_up())
     return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
   if (assigned.empty())
     return fail(PlanStatus::kNoProgress, "no_progress: staging reached no free holding cell");
 
-  const PlanResult forward = plan_half(graph, inst.starts, assigned, options, clock_start);
+  // Robots holding their start sit out the first half; those holding their goal, the second.
+  std::vector<std::uint8_t> is_holding(graph.grid().size(), 0);
+  for (const Cell h : holding) is_holding[h] = 1;
+  std::vector<std::uint8_t> held_start(inst.size(), 0), held_goal(inst.size(), 0);
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    if (is_holding[assigned[i]]) continue;
+    held_goal[i] = assigned[i] == inst.goals[i];
+    held_start[i] = assigned[i] == inst.starts[i];
+    report.held_goals += held_goal[i];
+    report.held_starts += held_start[i] && !held_goal[i];
+  }
+  const PlanResult forward =
+      plan_half_without(graph, inst.starts, assigned, held_start, options, clock_start);
   const auto half_failed = [&](const PlanResult& r, const char* which) {
     const PlanStatus s =
         r.status == PlanStatus::kTimeLimit ? PlanStatus::kTimeLimit : PlanStatus::kNoProgress;
@@ -72,7 +123,8 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
   report.forward_steps = forward.metrics.makespan;
   report.route_length = forward.metrics.route_length;
   if (forward.status != PlanStatus::kSolved) return half_failed(forward, "starts to holding cells");
-  const PlanResult backward = plan_half(reversed_graph(graph), inst.goals, assigned, options, clock_start);
+  const PlanResult backward =
+      plan_half_without(reversed_graph(graph), inst.goals, assigned, held_goal, options, clock_start);
   report.backward_steps = backward.metrics.makespan;
   report.route_length += backward.metrics.route_length;
   if (backward.status != PlanStatus::kSolved)

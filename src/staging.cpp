@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 
+#include "held_in_place.hpp"
 #include "tracs/grid_connectivity.hpp"
 
 namespace tracs {
@@ -84,19 +85,21 @@ std::vector<std::uint8_t> incoming_moves(const RoutingGraph& graph) {
 
 }  // namespace
 
-std::vector<Cell> holding_cells(const RoutingGraph& graph, int period) {
+std::vector<Cell> holding_cells(const RoutingGraph& graph, int period, int period_x) {
   const Grid& grid = graph.grid();
-  if (period < 2) return {};
+  if (period_x <= 0) period_x = period;
+  if (period < 2 || period_x < 2) return {};
   std::vector<Cell> open;  // cells whose 3x3 neighbourhood is free
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
     if (grid.is_free(c) && open_3x3(grid, grid.point(c))) open.push_back(c);
   }
-  // lattice[ry * period + rx]: the open cells off row ry and column rx of every `period`.
-  std::vector<std::vector<Cell>> lattice(static_cast<std::size_t>(period * period));
+  // lattice[ry * period_x + rx]: the open cells off row ry of every `period` and off column
+  // rx of every `period_x`.
+  std::vector<std::vector<Cell>> lattice(static_cast<std::size_t>(period * period_x));
   for (const Cell c : open) {
     const Point p = grid.point(c);
-    for (int k = 0; k < period * period; ++k) {
-      if (p.x % period != k % period && p.y % period != k / period)
+    for (int k = 0; k < period * period_x; ++k) {
+      if (p.x % period_x != k % period_x && p.y % period != k / period_x)
         lattice[static_cast<std::size_t>(k)].push_back(c);
     }
   }
@@ -143,14 +146,22 @@ void keep_goal_cells(const std::vector<std::int32_t>& slot, const Instance& inst
 }  // namespace
 
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const Termination& stop) {
+                                 const Instance& inst, const Termination& stop, bool in_place) {
   const Grid& grid = graph.grid();
-  if (holding.size() < inst.size()) return {};
+  if (holding.size() < inst.size() && !in_place) return {};
   std::vector<std::uint8_t> taken(holding.size(), 0);
   std::vector<Cell> out(inst.size(), kNoCell);
   std::vector<std::int32_t> slot(grid.size(), -1);
   for (std::size_t k = 0; k < holding.size(); ++k) slot[holding[k]] = static_cast<std::int32_t>(k);
   keep_goal_cells(slot, inst, taken, out);
+  const auto free_slots = static_cast<std::size_t>(std::count(taken.begin(), taken.end(), 0));
+  if (in_place) {
+    std::vector<Cell> extra;
+    if (staging_detail::hold_in_place(graph, slot, free_slots, inst, stop, out, extra) >
+        free_slots + extra.size())
+      return {};
+    for (const Cell c : extra) slot[c] = static_cast<std::int32_t>(taken.size()), taken.push_back(0);
+  }
   const std::vector<std::uint8_t>& moves = graph.move_mask();
   // A cell the search reaches leads to the goal; the robot reaches it when it is in the start's
   // strongly connected component.

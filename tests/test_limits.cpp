@@ -182,9 +182,10 @@ TEST(Limits, ThreadedRoutingStopsAtTheDeadline) {
   }
 }
 
-// Stress seed 1221 (19 robots) is not solved in these few milliseconds: wherever the deadline
-// falls, in the attempt that is kept as the best or in one that is not, the run ends
-// time_limit, never no_progress, says so, and keeps the best attempt's partial plan.
+// Stress seed 1221 (19 robots) is not solved in these few milliseconds without holding in
+// place (with it, staging solves it in about 2 ms): wherever the deadline falls, in the attempt
+// that is kept as the best or in one that is not, the run ends time_limit, never no_progress,
+// says so, and keeps the best attempt's partial plan.
 TEST(Limits, ADeadlineInAnAttemptThatIsNotKeptStillEndsTimeLimit) {
   const Grid grid = read_map(kData + "/stress-1221.map");
   const BuiltGraph built = build_routing_graph(grid);
@@ -194,6 +195,7 @@ TEST(Limits, ADeadlineInAnAttemptThatIsNotKeptStillEndsTimeLimit) {
       PlanOptions opt;
       opt.time_limit_s = limit;
       opt.last_search = last_search;
+      opt.staging.hold_in_place = false;
       const PlanResult res = solve(built, inst, opt);
       EXPECT_EQ(res.status, PlanStatus::kTimeLimit) << limit << " s: " << res.message;
       EXPECT_NE(res.message.find("time_limit"), std::string::npos) << res.message;

@@ -98,6 +98,145 @@ TEST(Staging, MiddleLanesOfThreeWideCrossAislesHoldRobots) {
   EXPECT_GE(res.metrics.staging.holding_cells, middle);
 }
 
+TEST(Staging, AWiderLatticeHoldsMoreAndLeavesTheRestConnected) {
+  const Grid grid = testutil::small_warehouse(12);
+  const BuiltGraph bg = build_routing_graph(grid);
+  const std::vector<Cell> narrow = holding_cells(bg.graph, 3);
+  const std::vector<Cell> wide = holding_cells(bg.graph, 3, 5);
+  EXPECT_GT(wide.size(), narrow.size());
+  expect_rest_connected(grid, bg.graph, wide);
+  EXPECT_EQ(holding_cells(bg.graph, 3, 3), narrow);
+}
+
+// With `blocked` taken out: which free cells the largest strongly connected piece of the rest
+// reaches, and which reach it; a blocked cell has a way in (out) when one move links it to such
+// a cell.
+class RestHub {
+ public:
+  RestHub(const RoutingGraph& graph, const std::vector<std::uint8_t>& blocked) : g_(graph) {
+    const Grid& grid = graph.grid();
+    std::vector<std::uint8_t> moves = graph.move_mask();
+    free_.assign(grid.size(), 0);
+    for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free_[c] = grid.is_free(c) && !blocked[c];
+    for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+      for (Move m : kMoves) {
+        const Cell d = grid.step(c, m);
+        if (!free_[c] || d == kNoCell || !free_[d]) moves[c] &= static_cast<std::uint8_t>(~m);
+      }
+    }
+    const StrongComponents comp = strong_components(Grid(grid.width(), grid.height(), free_), moves);
+    std::vector<int> size(static_cast<std::size_t>(comp.count), 0);
+    for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+      if (comp.label[c] >= 0) ++size[static_cast<std::size_t>(comp.label[c])];
+    }
+    const auto hub = static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+    for (const bool in : {true, false}) {
+      std::vector<std::uint8_t>& seen = in ? reached_ : reaching_;
+      seen.assign(grid.size(), 0);
+      std::vector<Cell> queue;
+      for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+        if (comp.label[c] == hub) seen[c] = 1, queue.push_back(c);
+      }
+      for (std::size_t k = 0; k < queue.size(); ++k) {
+        for (Move m : kMoves) {
+          const Cell d = grid.step(queue[k], m);
+          if (d == kNoCell || seen[d] || !(in ? moves[queue[k]] & m : moves[d] & opposite(m))) continue;
+          seen[d] = 1;
+          queue.push_back(d);
+        }
+      }
+    }
+  }
+  bool way(Cell c, bool in) const {
+    if (free_[c]) return (in ? reached_[c] : reaching_[c]) != 0;
+    for (Move m : kMoves) {
+      const Cell d = g_.grid().step(c, m);
+      if (d == kNoCell || !free_[d]) continue;
+      if (in ? reached_[d] && (g_.moves(d) & opposite(m)) : reaching_[d] && (g_.moves(c) & m)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const RoutingGraph& g_;
+  std::vector<std::uint8_t> free_, reached_, reaching_;
+};
+
+// Robots beyond the holding cells: assign_holding() with holding in place. Checks that every
+// robot has a cell of its own, the lattice's or its goal or start or a spare cell, as few as
+// needed beyond the lattice, and that no way the lattice leaves is lost, also into and out of
+// each spare cell; that solve() plans through them validly. Returns the robots on spare cells.
+std::size_t expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& holding,
+                                 const Instance& inst) {
+  const Grid& grid = bg.graph.grid();
+  EXPECT_TRUE(assign_holding(bg.graph, holding, inst, Termination(0, 0)).empty());  // too few cells
+  const std::vector<Cell> assigned = assign_holding(bg.graph, holding, inst, Termination(0, 0), true);
+  EXPECT_EQ(assigned.size(), inst.size());
+  if (assigned.size() != inst.size()) return 0;
+  std::vector<std::uint8_t> blocked(grid.size(), 0), is_holding(grid.size(), 0);
+  for (const Cell h : holding) blocked[h] = is_holding[h] = 1;
+  std::size_t held = 0;
+  std::vector<Cell> spare;
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    const Cell c = assigned[i];
+    if (is_holding[c]) continue;
+    EXPECT_FALSE(blocked[c]) << "twice: " << cell_text(grid, c);
+    blocked[c] = 1;
+    ++held;
+    if (c != inst.goals[i] && c != inst.starts[i]) spare.push_back(c);
+  }
+  std::vector<Cell> sorted = assigned;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());  // one robot per cell
+  EXPECT_EQ(inst.size() - held, holding.size());  // no more beyond the lattice than needed
+  // Into and out of each holding cell (some are entered only through their block's others),
+  // out of each start, into each goal: no such way the lattice leaves is lost.
+  std::vector<std::uint8_t> only_holding(grid.size(), 0);
+  for (const Cell h : holding) only_holding[h] = 1;
+  const RestHub before(bg.graph, only_holding), after(bg.graph, blocked);
+  std::size_t kept = 0;
+  const auto expect_kept = [&](Cell c, bool in) {
+    if (!before.way(c, in)) return;
+    ++kept;
+    EXPECT_TRUE(after.way(c, in)) << cell_text(grid, c) << (in ? " in" : " out");
+  };
+  for (const Cell h : holding) expect_kept(h, true), expect_kept(h, false);
+  for (std::size_t i = 0; i < inst.size(); ++i)
+    expect_kept(inst.starts[i], false), expect_kept(inst.goals[i], true);
+  EXPECT_GT(kept, 2 * inst.size());
+  for (const Cell c : spare) EXPECT_TRUE(after.way(c, true) && after.way(c, false)) << cell_text(grid, c);
+
+  // The plan goes through them (robots holding their goal or start sit out a half), validly;
+  // staging first, as the fleet is dense.
+  PlanOptions opt;
+  opt.time_limit_s = 60;
+  opt.staging.first_beyond_lattice = true;
+  const PlanResult res = solve(bg, inst, opt);
+  EXPECT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  if (res.status == PlanStatus::kSolved) expect_valid_plan(bg.graph, inst, res.solution);
+  EXPECT_TRUE(res.metrics.staging.used);
+  EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
+  EXPECT_EQ(res.metrics.staging.held_goals + res.metrics.staging.held_starts + spare.size(), held);
+  // By default staging beyond the lattice comes after the scheduler and prioritized planning.
+  const PlanResult later = solve(bg, inst, PlanOptions{});
+  EXPECT_EQ(later.status, PlanStatus::kSolved) << later.message;
+  if (later.status == PlanStatus::kSolved) expect_valid_plan(bg.graph, inst, later.solution);
+  if (later.metrics.staging.used) {
+    EXPECT_GE(later.metrics.attempts, 3);
+  }
+  return spare.size();
+}
+
+TEST(Staging, RobotsHoldTheirGoalOrStartWhenTheHoldingCellsAreTooFew) {
+  const Grid grid = small_warehouse();
+  const BuiltGraph bg = build_routing_graph(grid);
+  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
+  // A few more robots than holding cells: their goals and starts are enough.
+  EXPECT_EQ(expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 8, 7)), 0U);
+  // Fourteen more: goals and starts are not enough; spare cells that cut no way hold robots too.
+  EXPECT_GT(expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 14, 7)), 0U);
+}
+
 TEST(Staging, ReversedGraphTurnsEveryMoveRound) {
   const Grid grid = small_warehouse();
   const BuiltGraph bg = build_routing_graph(grid);

@@ -43,12 +43,27 @@ struct StagingOptions {
   // way; on warehouse-10-20-10-2-1 at 8.8% staging is as good or better in 5 of 6 scens and 35-50 ms against
   // 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
   double first_density = 0.085;
+  // When the holding cells are fewer than the robots that need one, robots hold their own goal
+  // or start instead, then spare cells hold robots, wherever blocking the cell cuts no way the
+  // halves need (src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
+  bool hold_in_place = true;
+  // Whether staging may also go first (first_density) when robots hold in place or the wide
+  // lattice is used. Off: it then comes after the first scheduler run, its finishing search and
+  // prioritized planning, whose plans are shorter where they finish (stress seeds 1-2,000:
+  // staged first, 244 of 1,011 stay runs were longer, flowtime +14% in all); on: big dense
+  // fleets skip those (207x457 at 20%: 2.2 s instead of 40 s).
+  bool first_beyond_lattice = false;
+  // When the lattice has fewer cells than robots, one with a street column in every
+  // `wide_period` instead (blocks 2 x (wide_period - 1)) is tried, and the one with more cells
+  // kept (0: none). On 207x457: 8,432 cells instead of 7,752.
+  int wide_period = 5;
 };
 
 struct StagingReport {
   bool used = false;  // the planner came to it
   PlanStatus status = PlanStatus::kSolved;
   std::size_t holding_cells = 0;                       // cells the lattice offers
+  std::size_t held_goals = 0, held_starts = 0;         // robots holding in place instead
   std::int64_t forward_steps = 0, backward_steps = 0;  // the halves' makespans
   std::int64_t route_length = 0;                       // the halves' route moves, summed
   bool compressed = false;                             // plan_compression.hpp shortened the join
@@ -65,7 +80,8 @@ struct StagingReport {
 // 207x457 and 307x927 presets), on the lattice's streets as well, wherever a lane change enters
 // and leaves them. On 207x457 that takes the cells from 6,256 to 7,752 (15.6% of the free
 // cells), on 307x927 from 19,830 to 20,294 (14.2%). Empty when no offset does.
-std::vector<Cell> holding_cells(const RoutingGraph& graph, int period);
+// `period_x` (0: `period`) spaces the columns apart instead: 5 makes the blocks 2x4.
+std::vector<Cell> holding_cells(const RoutingGraph& graph, int period, int period_x = 0);
 
 // The same cells with every move turned round: c -> d here exactly when d -> c in `graph`.
 RoutingGraph reversed_graph(const RoutingGraph& graph);
@@ -76,10 +92,14 @@ RoutingGraph reversed_graph(const RoutingGraph& graph);
 // arrivals early (warehouse-10-20-10-2-1 random-1..4 at N = 1000, a scratch build: flowtime
 // 290,567-296,190 when the cost was moves(start -> h) + moves(h -> goal), 203,588-208,266
 // nearest to the goal).
-// Empty when there are fewer cells than robots, a robot reaches none, or the deadline passed
-// (polled per robot).
+// When the free cells are fewer than the robots that need one and `in_place` is set, robots
+// first hold their own goal, then their start, in robot order, then spare cells join the
+// holding cells, until the rest fit (StagingOptions::hold_in_place); h_i is then the robot's
+// goal or start, not a holding cell, or a spare cell. Empty when
+// the cells cannot take every robot, a robot reaches none, or the deadline passed (polled per
+// robot).
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
-                                 const Instance& inst, const Termination& stop);
+                                 const Instance& inst, const Termination& stop, bool in_place = false);
 
 // forward[i] (start -> h_i) and backward[i] (goal -> h_i, on the reversed graph) joined into
 // one timed path start -> goal: forward padded to its makespan, then backward reversed in time

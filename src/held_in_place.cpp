@@ -1,0 +1,244 @@
+// Holding in place (held_in_place.hpp).
+#include "held_in_place.hpp"
+
+#include <algorithm>
+
+#include "dominator_cuts.hpp"
+#include "tracs/grid_connectivity.hpp"
+
+namespace tracs::staging_detail {
+namespace {
+
+// The free cells left beside the blocked ones, and which of them a root cell reaches
+// (from_root) and which reach it (to_root) over the graph's moves between free cells.
+class Reach {
+ public:
+  Reach(const RoutingGraph& graph, std::vector<std::uint8_t> free) : g_(graph), free_(std::move(free)) {}
+  void reset(std::vector<std::uint8_t> free) { free_ = std::move(free); }
+  void set_free(Cell c, bool free) { free_[c] = free ? 1 : 0; }
+
+  void sweep(Cell root) {
+    for (const bool forward : {true, false}) {
+      std::vector<std::uint8_t>& seen = forward ? from_root_ : to_root_;
+      seen.assign(free_.size(), 0);
+      const Grid& grid = g_.grid();
+      queue_.assign(1, root);
+      seen[root] = 1;
+      for (std::size_t head = 0; head < queue_.size(); ++head) {
+        const Cell c = queue_[head];
+        for (Move m : kMoves) {
+          const Cell d = grid.step(c, m);
+          if (d == kNoCell || seen[d] || !free_[d]) continue;
+          if (!(forward ? g_.moves(c) & m : g_.moves(d) & opposite(m))) continue;
+          seen[d] = 1;
+          queue_.push_back(d);
+        }
+      }
+    }
+  }
+  // A free cell: reached (in) or reaching (out). A blocked one: by one move from or to such a cell.
+  bool way(Cell c, bool in) const {
+    if (free_[c]) return (in ? from_root_[c] : to_root_[c]) != 0;
+    const Grid& grid = g_.grid();
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (d == kNoCell || !free_[d]) continue;
+      if (in ? (from_root_[d] && (g_.moves(d) & opposite(m))) : (to_root_[d] && (g_.moves(c) & m)))
+        return true;
+    }
+    return false;
+  }
+
+ private:
+  const RoutingGraph& g_;
+  std::vector<std::uint8_t> free_, from_root_, to_root_;
+  std::vector<Cell> queue_;
+};
+
+// The root: a cell of the largest strongly connected piece of the free cells that is no robot's
+// start or goal, so it is never blocked (kNoCell if there is none).
+Cell pick_root(const RoutingGraph& graph, const std::vector<std::uint8_t>& free, const Instance& inst) {
+  const Grid& grid = graph.grid();
+  std::vector<std::uint8_t> moves = graph.move_mask();
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (!free[c] || d == kNoCell || !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
+    }
+  }
+  const StrongComponents comp = strong_components(Grid(grid.width(), grid.height(), free), moves);
+  std::vector<std::int32_t> size(static_cast<std::size_t>(comp.count), 0);
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (comp.label[c] >= 0) ++size[static_cast<std::size_t>(comp.label[c])];
+  }
+  if (size.empty()) return kNoCell;
+  const auto hub = static_cast<std::int32_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<std::uint8_t> used(grid.size(), 0);
+  for (std::size_t i = 0; i < inst.size(); ++i) used[inst.starts[i]] = used[inst.goals[i]] = 1;
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    if (comp.label[c] == hub && !used[c]) return c;
+  }
+  return kNoCell;
+}
+
+// The ways the halves need: into and out of each holding cell, out of each start, into each
+// goal. One flag each.
+std::vector<std::uint8_t> needed_ways(const Reach& reach, const std::vector<Cell>& holding,
+                                      const Instance& inst) {
+  std::vector<std::uint8_t> ok;
+  ok.reserve(2 * holding.size() + 2 * inst.size());
+  for (const Cell h : holding) {
+    ok.push_back(reach.way(h, true));
+    ok.push_back(reach.way(h, false));
+  }
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    ok.push_back(reach.way(inst.starts[i], false));
+    ok.push_back(reach.way(inst.goals[i], true));
+  }
+  return ok;
+}
+
+// The greedy pass: candidates (goals in robot order, then starts, then spare cells) taken
+// while they cut no needed way, checked a round at a time.
+class InPlace {
+ public:
+  InPlace(const RoutingGraph& graph, const std::vector<std::int32_t>& slot, const Instance& inst)
+      : graph_(graph), inst_(inst), free_(graph.grid().size(), 0), reach_(graph, {}) {
+    const Grid& grid = graph.grid();
+    for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+      free_[c] = grid.is_free(c) && slot[c] < 0 ? 1 : 0;
+      if (slot[c] >= 0) holding_.push_back(c);
+    }
+    in_batch_.assign(grid.size(), 0);
+    root_ = pick_root(graph, free_, inst);
+    if (root_ == kNoCell) return;
+    for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+      if (free_[c] && c != root_) spare_.push_back(c);
+    }
+    reach_.reset(free_);
+    reach_.sweep(root_);
+    // A way the holding cells already cut may stay cut; no other may be lost.
+    base_ = needed_ways(reach_, holding_, inst);
+    need_in_.assign(grid.size(), 0);
+    need_out_.assign(grid.size(), 0);
+    for (std::size_t k = 0; k < holding_.size(); ++k) {
+      need_in_[holding_[k]] = base_[2 * k];
+      need_out_[holding_[k]] = base_[2 * k + 1];
+    }
+    for (std::size_t i = 0, o = 2 * holding_.size(); i < inst.size(); ++i) {
+      need_out_[inst.starts[i]] |= base_[o + 2 * i];
+      need_in_[inst.goals[i]] |= base_[o + 2 * i + 1];
+    }
+  }
+  bool ready() const { return root_ != kNoCell; }
+  std::size_t candidates() const { return 2 * inst_.size() + spare_.size(); }
+  // Robot and cell of candidate j; past the goals and starts, spare cells (robot kNone).
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::pair<std::size_t, Cell> candidate(std::size_t j) const {
+    if (j >= 2 * inst_.size()) return {kNone, spare_[j - 2 * inst_.size()]};
+    const std::size_t i = j % inst_.size();
+    return {i, j < inst_.size() ? inst_.goals[i] : inst_.starts[i]};
+  }
+  const std::vector<Cell>& extra() const { return extra_; }
+
+  // One round from candidate `next`, taking at most `want`: the candidates that cut nothing
+  // alone by the dominator trees; two of them may cut a way together, so a sweep checks them,
+  // and on a cut the longest prefix that cuts nothing stays (found by halving). Blocking only
+  // adds cuts, so a candidate that cuts stays out for good. Returns the candidate to go on from.
+  std::size_t round(std::size_t next, std::size_t want, std::vector<Cell>& out) {
+    const std::vector<std::uint8_t> cut_in = cutting_cells(graph_, free_, root_, need_in_, true);
+    const std::vector<std::uint8_t> cut_out = cutting_cells(graph_, free_, root_, need_out_, false);
+    batch_.clear();
+    std::size_t j = next;
+    for (; j < candidates() && batch_.size() < want; ++j) {
+      const auto [i, c] = candidate(j);
+      if (!free_[c] || cut_in[c] == kCuts || cut_out[c] == kCuts) continue;
+      // A spare cell becomes a holding cell: it needs its ways in and out.
+      if (i == kNone ? cut_in[c] == kUnreached || cut_out[c] == kUnreached : out[i] != kNoCell) continue;
+      if (in_batch_[c]) continue;  // one robot's goal may be another's start, or a spare cell
+      in_batch_[c] = 1;
+      batch_.push_back(j);
+    }
+    for (const std::size_t b : batch_) in_batch_[candidate(b).second] = 0;
+    if (batch_.empty()) return candidates();
+    std::size_t keep = batch_.size();
+    if (!intact_with(keep)) {
+      std::size_t lo = 1, hi = keep - 1;  // the first cuts nothing alone
+      while (lo < hi) {
+        const std::size_t mid = (lo + hi + 1) / 2;
+        if (intact_with(mid))
+          lo = mid;
+        else
+          hi = mid - 1;
+      }
+      keep = lo;
+      j = batch_[keep];  // looked at again next round
+    }
+    block_first(keep, true);
+    for (std::size_t b = 0; b < keep; ++b) {
+      const auto [i, c] = candidate(batch_[b]);
+      if (i != kNone) {
+        out[i] = c;
+        continue;
+      }
+      extra_.push_back(c);
+      need_in_[c] = need_out_[c] = 1;
+    }
+    return j;
+  }
+
+ private:
+  void block_first(std::size_t k, bool on) {
+    for (std::size_t b = 0; b < k; ++b) {
+      const Cell c = candidate(batch_[b]).second;
+      free_[c] = on ? 0 : 1;
+      reach_.set_free(c, !on);
+    }
+  }
+  // With the first k of the batch blocked, no needed way is lost (they are unblocked again).
+  bool intact_with(std::size_t k) {
+    block_first(k, true);
+    reach_.sweep(root_);
+    const std::vector<std::uint8_t> now = needed_ways(reach_, holding_, inst_);
+    bool intact = true;
+    for (std::size_t x = 0; x < now.size() && intact; ++x) intact = !base_[x] || now[x];
+    const auto ways = [&](Cell c) { return reach_.way(c, true) && reach_.way(c, false); };
+    intact = intact && std::all_of(extra_.begin(), extra_.end(), ways);
+    for (std::size_t b = 0; b < k && intact; ++b) {
+      const auto [i, c] = candidate(batch_[b]);
+      intact = i != kNone || ways(c);
+    }
+    block_first(k, false);
+    return intact;
+  }
+
+  const RoutingGraph& graph_;
+  const Instance& inst_;
+  std::vector<Cell> holding_;
+  std::vector<std::uint8_t> free_, base_, need_in_, need_out_, in_batch_;
+  Reach reach_;
+  Cell root_ = kNoCell;
+  std::vector<Cell> spare_, extra_;
+  std::vector<std::size_t> batch_;
+};
+
+}  // namespace
+
+std::size_t hold_in_place(const RoutingGraph& graph, const std::vector<std::int32_t>& slot,
+                          std::size_t free_slots, const Instance& inst, const Termination& stop,
+                          std::vector<Cell>& out, std::vector<Cell>& extra) {
+  std::size_t without = 0;
+  for (const Cell c : out) without += c == kNoCell;
+  if (without <= free_slots) return without;
+  InPlace pass(graph, slot, inst);
+  if (!pass.ready()) return without;
+  for (std::size_t next = 0;
+       without > free_slots + extra.size() && next < pass.candidates() && !stop.time_up();) {
+    next = pass.round(next, without - free_slots - extra.size(), out);
+    without = static_cast<std::size_t>(std::count(out.begin(), out.end(), kNoCell));
+    extra = pass.extra();
+  }
+  return without;
+}
+
+}  // namespace tracs::staging_detail
