@@ -81,7 +81,7 @@ int run_plan(PlanArgs& args) {
   args.options.last_search = args.last_search == "on";
   args.options.stage = args.staging == "on";
   args.options.staging.hold_in_place = args.hold_in_place != "off";
-  args.options.staging.first_beyond_lattice = args.hold_in_place == "first";
+  if (args.hold_in_place == "first") args.options.staging.first_beyond_lattice_from = 1;
   args.options.prioritize = args.prioritized == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
@@ -230,8 +230,8 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--hold-in-place", args->hold_in_place,
                   "stay: when the holding cells are too few, robots hold their own goal or start (or "
-                  "a spare cell) in staging where blocking it cuts no way the plan needs; first: "
-                  "staging then may also go first in a dense fleet")
+                  "a spare cell) in staging where blocking it cuts no way the plan needs (then staging "
+                  "goes first in a dense fleet only from 2,000 robots); first: at any size")
       ->check(CLI::IsMember({"on", "off", "first"}))
       ->capture_default_str();
   cmd->add_option("--staging-wide-period", args->options.staging.wide_period,

@@ -111,4 +111,15 @@ StrongComponents strong_components(const Grid& grid, const std::vector<std::uint
   return out;
 }
 
+std::vector<std::uint8_t> moves_between(const Grid& grid, std::vector<std::uint8_t> moves,
+                                        const std::vector<std::uint8_t>& free) {
+  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
+    for (Move m : kMoves) {
+      const Cell d = grid.step(c, m);
+      if (!free[c] || d == kNoCell || !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
+    }
+  }
+  return moves;
+}
+
 }  // namespace tracs

@@ -59,13 +59,7 @@ class Reach {
 // start or goal, so it is never blocked (kNoCell if there is none).
 Cell pick_root(const RoutingGraph& graph, const std::vector<std::uint8_t>& free, const Instance& inst) {
   const Grid& grid = graph.grid();
-  std::vector<std::uint8_t> moves = graph.move_mask();
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    for (Move m : kMoves) {
-      const Cell d = grid.step(c, m);
-      if (!free[c] || d == kNoCell || !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
-    }
-  }
+  const std::vector<std::uint8_t> moves = moves_between(grid, graph.move_mask(), free);
   const StrongComponents comp = strong_components(Grid(grid.width(), grid.height(), free), moves);
   std::vector<std::int32_t> size(static_cast<std::size_t>(comp.count), 0);
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {

@@ -307,9 +307,11 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   };
   const double density = static_cast<double>(inst.size()) /
                          static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
-  // Staging on the regular lattice alone (or beyond it, when StagingOptions::first_beyond_lattice).
+  // Staging on the regular lattice alone, or beyond it in a big fleet
+  // (StagingOptions::first_beyond_lattice_from).
+  const std::size_t beyond_from = options.staging.first_beyond_lattice_from;
   const auto lattice_fits = [&] {
-    return staging_fits() && (holding_once().regular || options.staging.first_beyond_lattice);
+    return staging_fits() && (holding_once().regular || (beyond_from > 0 && inst.size() >= beyond_from));
   };
   const bool stage_first =
       options.staging.first_density > 0 && density >= options.staging.first_density && lattice_fits();

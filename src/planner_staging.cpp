@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "planner_parts.hpp"
+#include "tracs/grid_connectivity.hpp"
 #include "tracs/plan_compression.hpp"
 
 namespace tracs {
@@ -56,13 +57,7 @@ PlanResult plan_half_without(const RoutingGraph& graph, const std::vector<Cell>&
     f.push_back(from[i]);
     t.push_back(to[i]);
   }
-  std::vector<std::uint8_t> moves = graph.move_mask();
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    for (Move m : kMoves) {
-      const Cell d = grid.step(c, m);
-      if (!free[c] || d == kNoCell || !free[d]) moves[c] &= static_cast<std::uint8_t>(~m);
-    }
-  }
+  const std::vector<std::uint8_t> moves = moves_between(grid, graph.move_mask(), free);
   const RoutingGraph rest = RoutingGraph::from_moves(Grid(grid.width(), grid.height(), free), moves);
   PlanResult r = plan_half(rest, f, t, options, clock_start);
   if (r.status != PlanStatus::kSolved) return r;

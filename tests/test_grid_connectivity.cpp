@@ -44,6 +44,19 @@ TEST(GridConnectivity, StrongComponentsOfAChainAndACycle) {
   EXPECT_LT(s.label[g.cell({2, 1})], s.label[g.cell({1, 1})]);
 }
 
+TEST(GridConnectivity, MovesBetweenDropsEveryMoveOutOfOrIntoACellNotFree) {
+  const Grid g = grid_of({"....", "...."});
+  const std::vector<std::uint8_t> all(g.size(), kEast | kWest | kSouth | kNorth);
+  std::vector<std::uint8_t> free(g.size(), 1);
+  free[g.cell({1, 0})] = 0;
+  const std::vector<std::uint8_t> m = moves_between(g, all, free);
+  EXPECT_EQ(m[g.cell({1, 0})], 0);       // out of it
+  EXPECT_EQ(m[g.cell({0, 0})], kSouth);  // into it (east), off the map (west, north)
+  EXPECT_EQ(m[g.cell({2, 0})], kEast | kSouth);
+  EXPECT_EQ(m[g.cell({1, 1})], kEast | kWest);
+  EXPECT_EQ(m[g.cell({3, 1})], kWest | kNorth);  // elsewhere only the map's edge
+}
+
 TEST(GridConnectivity, DeepSearchesDoNotRecurse) {
   // A 1 x 200000 corridor: a recursive DFS would overflow the stack here.
   const int n = 200000;

@@ -210,7 +210,7 @@ std::size_t expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& 
   // staging first, as the fleet is dense.
   PlanOptions opt;
   opt.time_limit_s = 60;
-  opt.staging.first_beyond_lattice = true;
+  opt.staging.first_beyond_lattice_from = 1;
   const PlanResult res = solve(bg, inst, opt);
   EXPECT_EQ(res.status, PlanStatus::kSolved) << res.message;
   if (res.status == PlanStatus::kSolved) expect_valid_plan(bg.graph, inst, res.solution);

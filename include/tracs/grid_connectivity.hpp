@@ -27,6 +27,10 @@ struct StrongComponents {
 };
 StrongComponents strong_components(const Grid& grid, const std::vector<std::uint8_t>& moves);
 
+// `moves` without every move out of or into a cell where free[c] is 0.
+std::vector<std::uint8_t> moves_between(const Grid& grid, std::vector<std::uint8_t> moves,
+                                        const std::vector<std::uint8_t>& free);
+
 // The cell moves[c] & m leads to, or kNoCell (also for moves into blocked cells).
 inline Cell follow(const Grid& grid, const std::vector<std::uint8_t>& moves, Cell c, Move m) {
   return (moves[c] & m) ? grid.step(c, m) : kNoCell;

@@ -47,12 +47,13 @@ struct StagingOptions {
   // or start instead, then spare cells hold robots, wherever blocking the cell cuts no way the
   // halves need (src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
   bool hold_in_place = true;
-  // Whether staging may also go first (first_density) when robots hold in place or the wide
-  // lattice is used. Off: it then comes after the first scheduler run, its finishing search and
-  // prioritized planning, whose plans are shorter where they finish (stress seeds 1-2,000:
-  // staged first, 244 of 1,011 stay runs were longer, flowtime +14% in all); on: big dense
-  // fleets skip those (207x457 at 20%: 2.2 s instead of 40 s).
-  bool first_beyond_lattice = false;
+  // From this many robots staging may also go first (first_density) when robots hold in place
+  // or the wide lattice is used (0: never). Below it, staging beyond the lattice comes after the
+  // first scheduler run, its finishing search and prioritized planning, whose plans are shorter
+  // where they finish (stress seeds 1-2,000, all stay runs under 600 robots: staged first, 244
+  // of 1,011 stay plans were longer, flowtime +14% over them). Big fleets skip those attempts,
+  // which stall there (207x457 at 20%: 2.2 s instead of 40 s).
+  std::size_t first_beyond_lattice_from = 2000;
   // When the lattice has fewer cells than robots, one with a street column in every
   // `wide_period` instead (blocks 2 x (wide_period - 1)) is tried, and the one with more cells
   // kept (0: none). On 207x457: 8,432 cells instead of 7,752.
