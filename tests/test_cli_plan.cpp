@@ -109,6 +109,35 @@ TEST(CliPlan, PrioritizedPlanningIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --prioritized-states 0").code, 2);
 }
 
+TEST(CliPlan, RobotsHoldInPlaceBeyondTheHoldingCells) {
+  // A small warehouse with 64 holding cells and 78 robots: some hold their goal or start.
+  test::TempDir dir("plan-hold");
+  const std::string map = dir.path("w.map"), scen = dir.path("w.scen"), js = dir.path("p.json");
+  ASSERT_EQ(
+      test::run_cli("generate warehouse -o " + map + " --block-rows 4 --block-cols 3 --workstation-width 6")
+          .code,
+      0);
+  ASSERT_EQ(test::run_cli("generate scen --map " + map + " -n 78 --seed 7 -o " + scen).code, 0);
+  const std::string plan = "plan --map " + map + " --scen " + scen + " -N 78 --json " + js;
+  const auto r = test::run_cli(plan + " --hold-in-place first");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("staging=solved"), std::string::npos) << r.output;
+  {
+    std::ifstream in(js);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["params"]["staging_first_beyond_lattice_from"].get<int>(), 1);
+    const auto& st = j["metrics"]["staging"];
+    EXPECT_EQ(st["holding_cells"].get<int>(), 64);
+    EXPECT_GT(st["held_goals"].get<int>() + st["held_starts"].get<int>(), 0);
+  }
+  const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 78 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
+  // Off: staging cannot take them, whatever else plans them.
+  const auto off = test::run_cli(plan + " --hold-in-place off --attempts 2 --last-search off");
+  EXPECT_EQ(off.output.find("staging=solved"), std::string::npos) << off.output;
+  EXPECT_EQ(test::run_cli(plan + " --hold-in-place sometimes").code, 2);
+}
+
 TEST(CliPlan, VanishWritesJsonThatValidates) {
   test::TempDir dir("plan-vanish");
   const std::string js = dir.path("p.json");
