@@ -86,14 +86,14 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
     return out;
   };
   report.holding_cells = holding.size();
+  if (stop.time_up())
+    return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
   if (assigned.empty() && holding.size() < inst.size()) {
     return fail(
         PlanStatus::kNoProgress,
         fmt::format("no_progress: staging found {} holding cells for {} robots{}", holding.size(),
                     inst.size(), options.staging.hold_in_place ? ", too few robots hold in place" : ""));
   }
-  if (stop.time_up())
-    return fail(PlanStatus::kTimeLimit, "time_limit: passed while staging assigned holding cells");
   if (assigned.empty())
     return fail(PlanStatus::kNoProgress, "no_progress: staging reached no free holding cell");
 
