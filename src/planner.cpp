@@ -317,9 +317,6 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       options.staging.first_density > 0 && density >= options.staging.first_density && lattice_fits();
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);
-  // Beyond the lattice, prioritized planning first: on small layouts its plans are shorter
-  // (stress seeds 1-2,000: staged before it, 25 of 1,011 stay runs longer, median 2.6x).
-  if (!stage_first && staging_fits() && !lattice_fits()) std::swap(order[1], order[2]);
   // The first scheduler run hands a heavily unfinished end to staging, the next attempt,
   // instead of a finishing search that would fail (StagingOptions::search_unfinished).
   const std::size_t hand_over_above = options.staging.search_unfinished;
@@ -336,6 +333,11 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       out_of_time = true;
       break;
     }
+    // Beyond the lattice, prioritized planning before staging: on small layouts its plans are
+    // shorter (stress seeds 1-2,000: staged before it, 25 of 1,011 stay runs longer, median
+    // 2.6x). Decided here, when the second attempt is due, so that a run the first attempt
+    // solves never makes the holding cells.
+    if (k == 1 && !stage_first && staging_fits() && !lattice_fits()) std::swap(order[1], order[2]);
     const Attempt kind = order[static_cast<std::size_t>(k)];
     const std::optional<PlanOptions> changed = attempt_options(options, kind);
     if (!changed) continue;
