@@ -20,8 +20,7 @@ std::vector<Cell> postorder(const RoutingGraph& graph, const std::vector<std::ui
     if (k < kMoves.size() && free[u]) {
       const Move m = kMoves[k++];
       const Cell v = grid.step(u, m);
-      if (v != kNoCell && !seen[v] && grid.is_free(v) &&
-          (forward ? graph.moves(u) & m : graph.moves(v) & opposite(m))) {
+      if (v != kNoCell && !seen[v] && search_edge(graph, u, m, v, forward)) {
         seen[v] = 1;
         stack.emplace_back(v, 0);  // (u and k are not used after this)
       }
@@ -60,8 +59,7 @@ std::vector<std::uint8_t> cutting_cells(const RoutingGraph& graph, const std::ve
       std::int32_t best = -1;
       for (Move m : kMoves) {
         const Cell u = grid.step(v, opposite(m));  // u -> v is move m
-        if (u == kNoCell || !free[u] || post[u] < 0) continue;
-        if (!(forward ? graph.moves(u) & m : graph.moves(v) & opposite(m))) continue;
+        if (u == kNoCell || !free[u] || post[u] < 0 || !search_edge(graph, u, m, v, forward)) continue;
         if (at(post[u]) < 0) continue;  // not processed yet
         best = best < 0 ? post[u] : intersect(post[u], best);
       }

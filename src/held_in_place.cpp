@@ -9,13 +9,11 @@
 namespace tracs::staging_detail {
 namespace {
 
-// The free cells left beside the blocked ones, and which of them a root cell reaches
+// Which of the free cells (free[c], the caller's, read at each sweep) a root cell reaches
 // (from_root) and which reach it (to_root) over the graph's moves between free cells.
 class Reach {
  public:
-  Reach(const RoutingGraph& graph, std::vector<std::uint8_t> free) : g_(graph), free_(std::move(free)) {}
-  void reset(std::vector<std::uint8_t> free) { free_ = std::move(free); }
-  void set_free(Cell c, bool free) { free_[c] = free ? 1 : 0; }
+  Reach(const RoutingGraph& graph, const std::vector<std::uint8_t>& free) : g_(graph), free_(free) {}
 
   void sweep(Cell root) {
     for (const bool forward : {true, false}) {
@@ -28,8 +26,7 @@ class Reach {
         const Cell c = queue_[head];
         for (Move m : kMoves) {
           const Cell d = grid.step(c, m);
-          if (d == kNoCell || seen[d] || !free_[d]) continue;
-          if (!(forward ? g_.moves(c) & m : g_.moves(d) & opposite(m))) continue;
+          if (d == kNoCell || seen[d] || !free_[d] || !search_edge(g_, c, m, d, forward)) continue;
           seen[d] = 1;
           queue_.push_back(d);
         }
@@ -51,7 +48,8 @@ class Reach {
 
  private:
   const RoutingGraph& g_;
-  std::vector<std::uint8_t> free_, from_root_, to_root_;
+  const std::vector<std::uint8_t>& free_;
+  std::vector<std::uint8_t> from_root_, to_root_;
   std::vector<Cell> queue_;
 };
 
@@ -97,7 +95,7 @@ std::vector<std::uint8_t> needed_ways(const Reach& reach, const std::vector<Cell
 class InPlace {
  public:
   InPlace(const RoutingGraph& graph, const std::vector<std::int32_t>& slot, const Instance& inst)
-      : graph_(graph), inst_(inst), free_(graph.grid().size(), 0), reach_(graph, {}) {
+      : graph_(graph), inst_(inst), free_(graph.grid().size(), 0), reach_(graph, free_) {
     const Grid& grid = graph.grid();
     for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
       free_[c] = grid.is_free(c) && slot[c] < 0 ? 1 : 0;
@@ -109,7 +107,6 @@ class InPlace {
     for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
       if (free_[c] && c != root_) spare_.push_back(c);
     }
-    reach_.reset(free_);
     reach_.sweep(root_);
     // A way the holding cells already cut may stay cut; no other may be lost.
     base_ = needed_ways(reach_, holding_, inst);
@@ -186,7 +183,6 @@ class InPlace {
     for (std::size_t b = 0; b < k; ++b) {
       const Cell c = candidate(batch_[b]).second;
       free_[c] = on ? 0 : 1;
-      reach_.set_free(c, !on);
     }
   }
   // With the first k of the batch blocked, no needed way is lost (they are unblocked again).
@@ -226,12 +222,12 @@ std::size_t hold_in_place(const RoutingGraph& graph, const std::vector<std::int3
   if (without <= free_slots) return without;
   InPlace pass(graph, slot, inst);
   if (!pass.ready()) return without;
-  for (std::size_t next = 0;
-       without > free_slots + extra.size() && next < pass.candidates() && !stop.time_up();) {
-    next = pass.round(next, without - free_slots - extra.size(), out);
+  const auto slots = [&] { return free_slots + pass.extra().size(); };
+  for (std::size_t next = 0; without > slots() && next < pass.candidates() && !stop.time_up();) {
+    next = pass.round(next, without - slots(), out);
     without = static_cast<std::size_t>(std::count(out.begin(), out.end(), kNoCell));
-    extra = pass.extra();
   }
+  extra = pass.extra();
   return without;
 }
 
