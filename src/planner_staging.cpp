@@ -44,8 +44,7 @@ PlanResult plan_half_without(const RoutingGraph& graph, const std::vector<Cell>&
   if (std::find(still.begin(), still.end(), 1) == still.end())
     return plan_half(graph, from, to, options, clock_start);
   const Grid& grid = graph.grid();
-  std::vector<std::uint8_t> free(grid.size(), 0);
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free[c] = grid.is_free(c) ? 1 : 0;
+  std::vector<std::uint8_t> free = grid.free_mask();
   std::vector<std::size_t> moving;
   std::vector<Cell> f, t;
   for (std::size_t i = 0; i < from.size(); ++i) {

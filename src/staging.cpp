@@ -23,8 +23,7 @@ bool open_3x3(const Grid& grid, Point p) {
 // The other free cells stay one strongly connected piece per free region they form.
 bool rest_connected(const RoutingGraph& graph, const std::vector<Cell>& holding) {
   const Grid& grid = graph.grid();
-  std::vector<std::uint8_t> free(grid.size(), 0);
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) free[c] = grid.is_free(c) ? 1 : 0;
+  std::vector<std::uint8_t> free = grid.free_mask();
   for (Cell h : holding) free[h] = 0;
   const std::vector<std::uint8_t> moves = moves_between(grid, graph.move_mask(), free);
   const Grid rest(grid.width(), grid.height(), free);

@@ -28,6 +28,9 @@ TEST(Grid, CoordinatesAreColumnRow) {
   EXPECT_EQ(g.step(1, kEast), kNoCell);   // blocked
   EXPECT_EQ(g.step(0, kNorth), kNoCell);  // outside
   EXPECT_EQ(g.move_between(1, 4), kSouth);
+  const std::vector<std::uint8_t>& mask = g.free_mask();
+  ASSERT_EQ(mask.size(), g.size());
+  for (Cell c = 0; c < static_cast<Cell>(g.size()); ++c) EXPECT_EQ(mask[c] != 0, g.is_free(c)) << c;
 }
 
 TEST(Grid, BfsAndComponents) {

@@ -51,6 +51,8 @@ class Grid {
   bool contains(Point p) const { return p.x >= 0 && p.y >= 0 && p.x < width_ && p.y < height_; }
   bool is_free(Cell c) const { return c >= 0 && static_cast<std::size_t>(c) < free_.size() && free_[c]; }
   bool is_free(Point p) const { return contains(p) && free_[cell(p)]; }
+  // The mask the grid was made from: nonzero at each free cell.
+  const std::vector<std::uint8_t>& free_mask() const { return free_; }
   Cell cell(Point p) const { return p.y * width_ + p.x; }
   Point point(Cell c) const { return {c % width_, c / width_}; }
 
