@@ -229,8 +229,8 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--hold-in-place", args->hold_in_place,
-                  "stay: when the holding cells are too few, robots hold their own goal or start (or "
-                  "a spare cell) in staging where blocking it cuts no way the plan needs (then staging "
+                  "stay: when the holding cells are too few, robots hold their own goal, a spare cell "
+                  "or their start in staging where blocking it cuts no way the plan needs (then staging "
                   "goes first in a dense fleet only from 2,000 robots); first: at any size")
       ->check(CLI::IsMember({"on", "off", "first"}))
       ->capture_default_str();

@@ -5,6 +5,7 @@
 
 #include "dominator_cuts.hpp"
 #include "tracs/grid_connectivity.hpp"
+#include "tracs/rng.hpp"
 
 namespace tracs::staging_detail {
 namespace {
@@ -90,9 +91,22 @@ std::vector<std::uint8_t> needed_ways(const Reach& reach, const std::vector<Cell
   return ok;
 }
 
-// The greedy pass: candidates (goals in robot order, then starts, then spare cells) taken
+// The greedy pass: candidates (goals in robot order, then spare cells, then starts) taken
 // while they cut no needed way, checked a round at a time.
+//
+// Starts come last: a held start is blocked through the whole first half, the one with the
+// long trips, while a spare cell is blocked only from when its robot gets there. On 307x927 at
+// 20% (random 28,585, seed 1) the 1,631 held starts of the order goals, starts, spare cells
+// (702 beside a shelf, 662 in one-wide aisles) made that half 5,147 steps long; with them
+// simply absent (a scratch build) it took 2,118. Goals, spare cells, starts: no start held,
+// first half 2,349 steps, flowtime 60.4M instead of 147.4M, planning 22 s instead of 43 s;
+// on 207x457 at 20% 8.56M instead of 9.15M (80 held starts before).
 class InPlace {
+  // The spare cells in a fixed shuffled order: in scan order a round's batch is a run of
+  // neighbours that cut ways together, and the halving keeps few of them (307x927 at 20%, a
+  // scratch build: 418 rounds and 29.8 s over the spare cells, against 59 and 4.0 s).
+  static constexpr std::uint64_t kSpareOrderSeed = 1;
+
  public:
   InPlace(const RoutingGraph& graph, const std::vector<std::int32_t>& slot, const Instance& inst)
       : graph_(graph), inst_(inst), free_(graph.grid().size(), 0), reach_(graph, free_) {
@@ -107,6 +121,7 @@ class InPlace {
     for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
       if (free_[c] && c != root_) spare_.push_back(c);
     }
+    Rng(kSpareOrderSeed).shuffle(spare_);
     reach_.sweep(root_);
     // A way the holding cells already cut may stay cut; no other may be lost.
     base_ = needed_ways(reach_, holding_, inst);
@@ -123,12 +138,14 @@ class InPlace {
   }
   bool ready() const { return root_ != kNoCell; }
   std::size_t candidates() const { return 2 * inst_.size() + spare_.size(); }
-  // Robot and cell of candidate j; past the goals and starts, spare cells (robot kNone).
+  // Robot and cell of candidate j: goals, then spare cells (robot kNone), then starts.
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::pair<std::size_t, Cell> candidate(std::size_t j) const {
-    if (j >= 2 * inst_.size()) return {kNone, spare_[j - 2 * inst_.size()]};
-    const std::size_t i = j % inst_.size();
-    return {i, j < inst_.size() ? inst_.goals[i] : inst_.starts[i]};
+    const std::size_t n = inst_.size();
+    if (j < n) return {j, inst_.goals[j]};
+    if (j < n + spare_.size()) return {kNone, spare_[j - n]};
+    const std::size_t i = j - n - spare_.size();
+    return {i, inst_.starts[i]};
   }
   const std::vector<Cell>& extra() const { return extra_; }
 

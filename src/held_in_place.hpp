@@ -1,6 +1,6 @@
 // Holding in place (staging.hpp): when the lattice has fewer free holding cells than robots
-// need, some robots hold their own goal or start instead, and where those are not enough,
-// spare free cells become holding cells. A robot that holds its goal goes straight there in
+// need, some robots hold their own goal instead, spare free cells become holding cells, and
+// where those are not enough, robots hold their start. A robot that holds its goal goes straight there in
 // the first half and sits out the second; one that holds its start sits out the first. Either
 // way its cell is blocked for the others through that half, so a cell is taken only where
 // blocking it cuts none of the ways the halves need (into and out of each holding cell, out of
@@ -20,8 +20,8 @@
 namespace tracs::staging_detail {
 
 // slot[c] >= 0 marks the holding cells; out[i] is robot i's cell so far (kNoCell: none yet).
-// Goals in robot order, then starts (out[i] = that cell), then spare cells (appended to
-// `extra`) are taken until the robots still without a cell are no more than `free_slots` plus
+// Goals in robot order, then spare cells (appended to `extra`), then starts (out[i] = that
+// cell) are taken until the robots still without a cell are no more than `free_slots` plus
 // the spare cells. Stops early when `stop` says so (polled per round). Returns the robots
 // without a cell afterwards.
 std::size_t hold_in_place(const RoutingGraph& graph, const std::vector<std::int32_t>& slot,

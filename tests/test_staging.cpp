@@ -166,16 +166,21 @@ class RestHub {
 // robot has a cell of its own, the lattice's or its goal or start or a spare cell, as few as
 // needed beyond the lattice, and that no way the lattice leaves is lost, also into and out of
 // each spare cell; that solve() plans through them validly. Returns the robots on spare cells.
-std::size_t expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& holding,
-                                 const Instance& inst) {
+// Robots beyond the lattice: on a spare cell, and holding their start (not also their goal).
+struct HeldCounts {
+  std::size_t spare = 0, starts = 0;
+};
+
+HeldCounts expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& holding,
+                                const Instance& inst) {
   const Grid& grid = bg.graph.grid();
   EXPECT_TRUE(assign_holding(bg.graph, holding, inst, Termination(0, 0)).empty());  // too few cells
   const std::vector<Cell> assigned = assign_holding(bg.graph, holding, inst, Termination(0, 0), true);
   EXPECT_EQ(assigned.size(), inst.size());
-  if (assigned.size() != inst.size()) return 0;
+  if (assigned.size() != inst.size()) return {};
   std::vector<std::uint8_t> blocked(grid.size(), 0), is_holding(grid.size(), 0);
   for (const Cell h : holding) blocked[h] = is_holding[h] = 1;
-  std::size_t held = 0;
+  std::size_t held = 0, starts = 0;
   std::vector<Cell> spare;
   for (std::size_t i = 0; i < inst.size(); ++i) {
     const Cell c = assigned[i];
@@ -184,6 +189,7 @@ std::size_t expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& 
     blocked[c] = 1;
     ++held;
     if (c != inst.goals[i] && c != inst.starts[i]) spare.push_back(c);
+    starts += c == inst.starts[i] && c != inst.goals[i];
   }
   std::vector<Cell> sorted = assigned;
   std::sort(sorted.begin(), sorted.end());
@@ -224,17 +230,26 @@ std::size_t expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& 
   if (later.metrics.staging.used) {
     EXPECT_GE(later.metrics.attempts, 3);
   }
-  return spare.size();
+  return {spare.size(), starts};
 }
 
-TEST(Staging, RobotsHoldTheirGoalOrStartWhenTheHoldingCellsAreTooFew) {
+TEST(Staging, RobotsHoldTheirGoalASpareCellOrTheirStartWhenTheHoldingCellsAreTooFew) {
   const Grid grid = small_warehouse();
   const BuiltGraph bg = build_routing_graph(grid);
   const std::vector<Cell> holding = holding_cells(bg.graph, 3);
-  // A few more robots than holding cells: their goals and starts are enough.
-  EXPECT_EQ(expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 8, 7)), 0U);
-  // Fourteen more: goals and starts are not enough; spare cells that cut no way hold robots too.
-  EXPECT_GT(expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 14, 7)), 0U);
+  // A few more robots than holding cells: goals, then a spare cell, and no start (a held start
+  // would be blocked through the whole first half).
+  HeldCounts few = expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 8, 7));
+  EXPECT_GT(few.spare, 0U);
+  EXPECT_EQ(few.starts, 0U);
+  few = expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 14, 7));
+  EXPECT_GT(few.spare, 0U);
+  EXPECT_EQ(few.starts, 0U);
+  // Sixteen more on another fleet: the spare cells that cut no way run out, and robots hold
+  // their start as well.
+  const HeldCounts many = expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 16, 10));
+  EXPECT_GT(many.spare, 0U);
+  EXPECT_GT(many.starts, 0U);
 }
 
 TEST(Staging, ReversedGraphTurnsEveryMoveRound) {

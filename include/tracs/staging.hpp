@@ -44,8 +44,8 @@ struct StagingOptions {
   // 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
   double first_density = 0.085;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
-  // or start instead, then spare cells hold robots, wherever blocking the cell cuts no way the
-  // halves need (src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
+  // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
+  // cell cuts no way the halves need (src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
   bool hold_in_place = true;
   // From this many robots staging may also go first (first_density) when robots hold in place
   // or the wide lattice is used (0: never). Below it, staging beyond the lattice comes after the
@@ -94,8 +94,8 @@ RoutingGraph reversed_graph(const RoutingGraph& graph);
 // 290,567-296,190 when the cost was moves(start -> h) + moves(h -> goal), 203,588-208,266
 // nearest to the goal).
 // When the free cells are fewer than the robots that need one and `in_place` is set, robots
-// first hold their own goal, then their start, in robot order, then spare cells join the
-// holding cells, until the rest fit (StagingOptions::hold_in_place); h_i is then the robot's
+// first hold their own goal in robot order, then spare cells join the holding cells, then
+// robots hold their start, until the rest fit (StagingOptions::hold_in_place); h_i is then the robot's
 // goal or start, not a holding cell, or a spare cell. Empty when
 // the cells cannot take every robot, a robot reaches none, or the deadline passed (polled per
 // robot).
