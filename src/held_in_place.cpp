@@ -154,11 +154,14 @@ class InPlace {
   // and on a cut the longest prefix that cuts nothing stays (found by halving). Blocking only
   // adds cuts, so a candidate that cuts stays out for good. Returns the candidate to go on from.
   std::size_t round(std::size_t next, std::size_t want, std::vector<Cell>& out) {
+    const std::size_t first_start = inst_.size() + spare_.size();
+    if (next >= first_start && !first_half_) enter_start_phase(out);
     const std::vector<std::uint8_t> cut_in = cutting_cells(graph_, free_, root_, need_in_, true);
     const std::vector<std::uint8_t> cut_out = cutting_cells(graph_, free_, root_, need_out_, false);
     batch_.clear();
     std::size_t j = next;
     for (; j < candidates() && batch_.size() < want; ++j) {
+      if (j == first_start && !first_half_) break;  // starts are checked apart, next round
       const auto [i, c] = candidate(j);
       if (!free_[c] || cut_in[c] == kCuts || cut_out[c] == kCuts) continue;
       // A spare cell becomes a holding cell: it needs its ways in and out.
@@ -168,7 +171,7 @@ class InPlace {
       batch_.push_back(j);
     }
     for (const std::size_t b : batch_) in_batch_[candidate(b).second] = 0;
-    if (batch_.empty()) return candidates();
+    if (batch_.empty()) return j == first_start && !first_half_ ? j : candidates();
     std::size_t keep = batch_.size();
     if (!intact_with(keep)) {
       std::size_t lo = 1, hi = keep - 1;  // the first cuts nothing alone
@@ -187,6 +190,7 @@ class InPlace {
       const auto [i, c] = candidate(batch_[b]);
       if (i != kNone) {
         out[i] = c;
+        if (first_half_) need_out_[c] = 0;  // the robot sits on it: no way out needed
         continue;
       }
       extra_.push_back(c);
@@ -198,8 +202,35 @@ class InPlace {
  private:
   void block_first(std::size_t k, bool on) {
     for (std::size_t b = 0; b < k; ++b) {
-      const Cell c = candidate(batch_[b]).second;
+      const auto [i, c] = candidate(batch_[b]);
       free_[c] = on ? 0 : 1;
+      if (first_half_) base_[start_entry(i)] = on ? 0 : start_need_[i];
+    }
+  }
+  std::size_t start_entry(std::size_t i) const { return 2 * holding_.size() + 2 * i; }
+
+  // A robot that holds its start sits out the first half only: the second half moves it, so its
+  // cell is blocked only while the first half needs its ways: into each holding cell, spare
+  // cell and held goal, out of each start still to leave. From here on only those count (the
+  // second half's were kept by every cell taken before). Stress seed 925 (irregular, 213
+  // robots on a 70x35 map of one-cell pockets, no lattice cell) fell one cell short without.
+  void enter_start_phase(const std::vector<Cell>& out) {
+    first_half_ = true;
+    std::fill(need_out_.begin(), need_out_.end(), 0);
+    for (std::size_t k = 0; k < holding_.size(); ++k) base_[2 * k + 1] = 0;
+    start_need_.assign(inst_.size(), 0);
+    for (std::size_t i = 0; i < inst_.size(); ++i) {
+      const std::size_t o = start_entry(i);
+      start_need_[i] = base_[o];
+      need_out_[inst_.starts[i]] |= base_[o];
+      if (out[i] == inst_.goals[i]) continue;  // a held goal is filled in the first half
+      base_[o + 1] = 0;
+      need_in_[inst_.goals[i]] = 0;
+    }
+    for (const Cell h : holding_) need_in_[h] = 1;
+    for (const Cell c : extra_) need_in_[c] = 1;
+    for (std::size_t i = 0; i < inst_.size(); ++i) {
+      if (out[i] == inst_.goals[i]) need_in_[inst_.goals[i]] = 1;
     }
   }
   // With the first k of the batch blocked, no needed way is lost (they are unblocked again).
@@ -209,7 +240,7 @@ class InPlace {
     const std::vector<std::uint8_t> now = needed_ways(reach_, holding_, inst_);
     bool intact = true;
     for (std::size_t x = 0; x < now.size() && intact; ++x) intact = !base_[x] || now[x];
-    const auto ways = [&](Cell c) { return reach_.way(c, true) && reach_.way(c, false); };
+    const auto ways = [&](Cell c) { return reach_.way(c, true) && (first_half_ || reach_.way(c, false)); };
     intact = intact && std::all_of(extra_.begin(), extra_.end(), ways);
     for (std::size_t b = 0; b < k && intact; ++b) {
       const auto [i, c] = candidate(batch_[b]);
@@ -223,6 +254,8 @@ class InPlace {
   const Instance& inst_;
   std::vector<Cell> holding_;
   std::vector<std::uint8_t> free_, base_, need_in_, need_out_, in_batch_;
+  bool first_half_ = false;               // checking starts: the first half's ways only
+  std::vector<std::uint8_t> start_need_;  // base_'s flag of each robot's way out of its start
   Reach reach_;
   Cell root_ = kNoCell;
   std::vector<Cell> spare_, extra_;

@@ -171,8 +171,8 @@ struct HeldCounts {
   std::size_t spare = 0, starts = 0;
 };
 
-HeldCounts expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& holding,
-                                const Instance& inst) {
+HeldCounts expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& holding, const Instance& inst,
+                                bool default_order = true) {
   const Grid& grid = bg.graph.grid();
   EXPECT_TRUE(assign_holding(bg.graph, holding, inst, Termination(0, 0)).empty());  // too few cells
   const std::vector<Cell> assigned = assign_holding(bg.graph, holding, inst, Termination(0, 0), true);
@@ -182,35 +182,52 @@ HeldCounts expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& h
   for (const Cell h : holding) blocked[h] = is_holding[h] = 1;
   std::size_t held = 0, starts = 0;
   std::vector<Cell> spare;
+  std::vector<std::uint8_t> holds_start(inst.size(), 0), holds_goal(inst.size(), 0);
   for (std::size_t i = 0; i < inst.size(); ++i) {
     const Cell c = assigned[i];
     if (is_holding[c]) continue;
     EXPECT_FALSE(blocked[c]) << "twice: " << cell_text(grid, c);
     blocked[c] = 1;
     ++held;
-    if (c != inst.goals[i] && c != inst.starts[i]) spare.push_back(c);
-    starts += c == inst.starts[i] && c != inst.goals[i];
+    holds_goal[i] = c == inst.goals[i];
+    holds_start[i] = c == inst.starts[i] && !holds_goal[i];
+    if (!holds_goal[i] && !holds_start[i]) spare.push_back(c);
+    starts += holds_start[i];
   }
   std::vector<Cell> sorted = assigned;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());  // one robot per cell
   EXPECT_EQ(inst.size() - held, holding.size());  // no more beyond the lattice than needed
-  // Into and out of each holding cell (some are entered only through their block's others),
-  // out of each start, into each goal: no such way the lattice leaves is lost.
-  std::vector<std::uint8_t> only_holding(grid.size(), 0);
+  // No way the lattice leaves is lost in the half that needs it. The second half (held starts
+  // free again): into and out of each holding cell (some are entered only through their
+  // block's others), out of each start, into each goal, into and out of each spare cell. The
+  // first half (every held cell blocked): into each holding cell, spare cell and held goal, out
+  // of each start that is not held.
+  std::vector<std::uint8_t> only_holding(grid.size(), 0), second(blocked);
   for (const Cell h : holding) only_holding[h] = 1;
-  const RestHub before(bg.graph, only_holding), after(bg.graph, blocked);
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    if (holds_start[i]) second[inst.starts[i]] = 0;
+  }
+  const RestHub before(bg.graph, only_holding), first_half(bg.graph, blocked), after(bg.graph, second);
   std::size_t kept = 0;
-  const auto expect_kept = [&](Cell c, bool in) {
+  const auto expect_kept = [&](const RestHub& half, Cell c, bool in) {
     if (!before.way(c, in)) return;
     ++kept;
-    EXPECT_TRUE(after.way(c, in)) << cell_text(grid, c) << (in ? " in" : " out");
+    EXPECT_TRUE(half.way(c, in)) << cell_text(grid, c) << (in ? " in" : " out")
+                                 << (&half == &after ? " (second half)" : " (first half)");
   };
-  for (const Cell h : holding) expect_kept(h, true), expect_kept(h, false);
-  for (std::size_t i = 0; i < inst.size(); ++i)
-    expect_kept(inst.starts[i], false), expect_kept(inst.goals[i], true);
+  for (const Cell h : holding) expect_kept(after, h, true), expect_kept(after, h, false);
+  for (const Cell h : holding) expect_kept(first_half, h, true);
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    expect_kept(after, inst.starts[i], false), expect_kept(after, inst.goals[i], true);
+    if (!holds_start[i]) expect_kept(first_half, inst.starts[i], false);
+    if (holds_goal[i]) expect_kept(first_half, inst.goals[i], true);
+  }
   EXPECT_GT(kept, 2 * inst.size());
-  for (const Cell c : spare) EXPECT_TRUE(after.way(c, true) && after.way(c, false)) << cell_text(grid, c);
+  for (const Cell c : spare) {
+    EXPECT_TRUE(after.way(c, true) && after.way(c, false)) << cell_text(grid, c);
+    EXPECT_TRUE(first_half.way(c, true)) << cell_text(grid, c) << " (first half)";
+  }
 
   // The plan goes through them (robots holding their goal or start sit out a half), validly;
   // staging first, as the fleet is dense.
@@ -224,6 +241,7 @@ HeldCounts expect_held_in_place(const BuiltGraph& bg, const std::vector<Cell>& h
   EXPECT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
   EXPECT_EQ(res.metrics.staging.held_goals + res.metrics.staging.held_starts + spare.size(), held);
   // By default staging beyond the lattice comes after the scheduler and prioritized planning.
+  if (!default_order) return {spare.size(), starts};
   const PlanResult later = solve(bg, inst, PlanOptions{});
   EXPECT_EQ(later.status, PlanStatus::kSolved) << later.message;
   if (later.status == PlanStatus::kSolved) expect_valid_plan(bg.graph, inst, later.solution);
@@ -250,6 +268,20 @@ TEST(Staging, RobotsHoldTheirGoalASpareCellOrTheirStartWhenTheHoldingCellsAreToo
   const HeldCounts many = expect_held_in_place(bg, holding, random_instance(grid, holding.size() + 16, 10));
   EXPECT_GT(many.spare, 0U);
   EXPECT_GT(many.starts, 0U);
+}
+
+// Stress seed 925 (tests/data/stress-925.*, irregular): 213 robots on a 70x35 map whose shelf
+// rows are full of one-cell pockets, and no lattice cell. Counting a held start as blocked in
+// both halves, the cells that cut nothing fell one short (134 robots, 133 spare cells) and no
+// attempt solved it in 10 s; a held start is blocked only while the first half needs its ways.
+TEST(Staging, HeldStartsAreCheckedForTheFirstHalfOnly) {
+  const auto [inst, bg] = testutil::data_instance("stress-925.map", "stress-925.scen", 213);
+  const std::vector<Cell> holding = holding_cells(bg.graph, 3);
+  EXPECT_TRUE(holding.empty());
+  // The default order (prioritized planning first here) takes seconds: staging alone.
+  const HeldCounts held = expect_held_in_place(bg, holding, inst, false);
+  EXPECT_GT(held.starts, 0U);
+  EXPECT_GT(held.spare, 0U);
 }
 
 TEST(Staging, ReversedGraphTurnsEveryMoveRound) {

@@ -45,7 +45,8 @@ struct StagingOptions {
   double first_density = 0.085;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
   // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
-  // cell cuts no way the halves need (src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
+  // cell cuts no way the halves need (a start: the first half, which it sits out;
+  // src/held_in_place.hpp). 207x457 and 307x927 at 20% need it.
   bool hold_in_place = true;
   // From this many robots staging may also go first (first_density) when robots hold in place
   // or the wide lattice is used (0: never). Below it, staging beyond the lattice comes after the
