@@ -6,9 +6,10 @@
 // blocking it cuts none of the ways the halves need (into and out of each holding cell, out of
 // each start, into each goal, between them and the largest strongly connected piece of the
 // rest) that the lattice left; a start, only none that the first half needs (into each holding
-// cell, spare cell and held goal, out of each other start). Blocking only ever cuts more, so a greedy pass in a fixed order
-// decides each candidate once: the dominator trees (dominator_cuts.hpp) say which cells cut
-// nothing alone, and a sweep checks them together. Private to the library.
+// cell, spare cell and held goal, out of each other start). Blocking only ever cuts more, so
+// a greedy pass in a fixed order decides each candidate once: the dominator trees
+// (dominator_cuts.hpp) say which cells cut nothing alone, and a sweep checks them together.
+// Private to the library.
 #pragma once
 
 #include <cstdint>
