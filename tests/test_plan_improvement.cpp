@@ -155,7 +155,7 @@ TEST(PlanImprovement, KeepsNoFinishPastTheStepLimit) {
 }
 
 TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
-  // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first (flowtime 190,412); a few
+  // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first (flowtime 178,329); a few
   // hundred neighbourhoods lower it, the plan stays valid and on the graph's moves, and a seed
   // bounded by iterations gives the same plan again.
   const testutil::DenseFleet fleet = testutil::dense_fleet();
@@ -184,7 +184,7 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
     EXPECT_GE(r.trace[i].first, r.trace[i - 1].first);
     EXPECT_LE(r.trace[i].second, r.trace[i - 1].second);
   }
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 170,538 (-10.4%)
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 95);  // measured: 162,848 (-8.7%)
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);

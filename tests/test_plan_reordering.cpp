@@ -137,8 +137,8 @@ TEST(PlanReordering, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_FALSE(r.cut_short);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
-  // Measured: 190,412 -> 182,348 (-4.2%; session 16, with the unordered check: 180,526).
-  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 97);
+  // Measured: 178,329 -> 174,776 (-2.0%; before session 20's choosing order 190,412 -> 182,348).
+  EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 99);
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
   // Deterministic: the same plan again.

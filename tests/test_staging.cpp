@@ -284,6 +284,25 @@ TEST(Staging, HeldStartsAreCheckedForTheFirstHalfOnly) {
   EXPECT_GT(held.spare, 0U);
 }
 
+// The robot whose goal lies farthest from every holding cell chooses first. A corridor with
+// holding cells at x = 0 and x = 4: robot 1's goal (x = 9) is 5 moves from the nearer one,
+// robot 0's (x = 3) 1 move; in robot order robot 0 would take x = 4 and robot 1 walk 9 moves
+// back. Robots 2 and 3 tie (goals 1 move from x = 0 and x = 4): robot order between them.
+TEST(Staging, TheRobotWhoseGoalIsFarthestFromTheHoldingCellsChoosesFirst) {
+  const Grid grid = testutil::grid_from({".........."});
+  const RoutingGraph graph = RoutingGraph::from_moves(
+      grid, moves_between(grid, std::vector<std::uint8_t>(grid.size(), kAllMoves), grid.free_mask()));
+  const auto x = [&](int v) { return at(grid, v, 0); };
+  const std::vector<Cell> two = {x(0), x(4)};
+  const Instance inst{{x(1), x(8)}, {x(3), x(9)}};
+  EXPECT_EQ(assign_holding(graph, two, inst, Termination(0, 0)), (std::vector<Cell>{x(0), x(4)}));
+  const std::vector<Cell> three = {x(0), x(4), x(7)};
+  // Robot 0's goal x = 3 and robot 1's x = 5 are both 1 move from x = 4; robot 2's x = 9 is 2
+  // from x = 7 and chooses first, then robots 0 and 1 in robot order.
+  const Instance tie{{x(1), x(2), x(6)}, {x(3), x(5), x(9)}};
+  EXPECT_EQ(assign_holding(graph, three, tie, Termination(0, 0)), (std::vector<Cell>{x(4), x(0), x(7)}));
+}
+
 TEST(Staging, ReversedGraphTurnsEveryMoveRound) {
   const Grid grid = small_warehouse();
   const BuiltGraph bg = build_routing_graph(grid);

@@ -85,16 +85,16 @@ struct PlanOptions {
   std::size_t last_search_memory_mb = 1024;
   // stay: replay the plan once more at the end, letting a robot that is ready pass a cell ahead
   // of one that has yet to come (plan_reordering.hpp); kept when the flowtime drops. Off by
-  // default: on warehouse-10-20-10-2-1, N = 1000, random-1 it takes flowtime from 190,412 to
-  // 180,526 (-5.2%) and adds about 60 ms to the 35-45 ms plan.
+  // default: on warehouse-10-20-10-2-1, N = 1000, random-1 it takes flowtime from 178,329 to
+  // 174,776 (-2.0%) and planning from a median of 25.9 ms to 44.3 ms (session 20).
   bool reorder = false;
   ReorderOptions reordering;
   // stay: then improve the solved plan by large neighbourhood search (plan_improvement.hpp) for
   // improvement.time_s seconds and/or improvement.iterations neighbourhoods, and at most until
   // nine tenths of the time limit (the rest is for the metrics and the self-check); every plan
   // it keeps is valid. Off by default: it is an anytime phase that trades
-  // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.37x the lower
-  // bound after 45 ms, about 1.5x after 6-8 s of improvement).
+  // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.22x the lower
+  // bound after about 26 ms, 1.5x after about 2.6 s of improvement, 1.38x after 5 s; session 20).
   bool improve = false;
   ImproveOptions improvement;
   bool validate = true;  // run the independent validator on the result (not timed)
