@@ -137,19 +137,22 @@ void keep_goal_cells(const std::vector<std::int32_t>& slot, const Instance& inst
   }
 }
 
-// The order in which robots choose: the robot whose goal lies farthest from every holding cell
-// (fewest moves h -> goal over all of them) first, ties in robot order. Its choice matters most:
-// the second half walks that way. In robot order the first robots took the cells beside the
-// shelves that the deep goals need (warehouse-10-20-10-2-1, N = 1000, random-1..6: flowtime
-// 175,304-182,693 farthest first, 188,209-198,306 in robot order; random-1..3 nearest first
-// 193,541-200,251).
+// The order in which robots choose: the robot whose goal lies farthest from every lattice cell
+// (fewest moves h -> goal over all of them; slot[c] < lattice) first, ties in robot order. Its
+// choice matters most: the second half walks that way. In robot order the first robots took
+// the cells beside the shelves that the deep goals need (warehouse-10-20-10-2-1, N = 1000,
+// random-1..6: flowtime 175,304-182,693 farthest first, 188,209-198,306 in robot order;
+// random-1..3 nearest first 193,541-200,251). Spare cells (held_in_place.hpp) lie everywhere
+// and would make every goal near: 307x927 at 20% 63,549,344 measured from them too, 57,878,045
+// from the lattice only (60,415,499 in robot order). Without a lattice, from the spare cells.
 std::vector<std::size_t> choosing_order(const RoutingGraph& graph, const std::vector<std::int32_t>& slot,
-                                        const Instance& inst) {
+                                        std::size_t lattice, const Instance& inst) {
   const Grid& grid = graph.grid();
   std::vector<std::int32_t> dist(grid.size(), -1);  // -1: no holding cell reaches it, last
   std::vector<Cell> queue;
   for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    if (slot[c] >= 0) dist[c] = 0, queue.push_back(c);
+    if (slot[c] >= 0 && (lattice == 0 || static_cast<std::size_t>(slot[c]) < lattice))
+      dist[c] = 0, queue.push_back(c);
   }
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const Cell c = queue[head];
@@ -194,7 +197,7 @@ std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Ce
   const std::vector<std::uint8_t> back = incoming_moves(graph);  // the searches run against the moves
   std::vector<std::uint32_t> seen(grid.size(), 0);
   std::vector<Cell> queue;
-  for (const std::size_t i : choosing_order(graph, slot, inst)) {
+  for (const std::size_t i : choosing_order(graph, slot, holding.size(), inst)) {
     if (out[i] != kNoCell) continue;
     if (stop.time_up()) return {};
     // Breadth first from the goal against the moves, to the first free holding cell.
