@@ -90,14 +90,16 @@ RoutingGraph reversed_graph(const RoutingGraph& graph);
 
 // One holding cell per robot. A robot whose goal is a holding cell keeps it; the others take
 // the free one nearest to their goal (fewest moves h -> goal) among those their start reaches,
-// the robot whose goal is farthest from every holding cell first (ties in index order). A cell near the goal
-// keeps the second half short and the joined plan's arrivals early (warehouse-10-20-10-2-1 random-1..4 at N =
-// 1000, a scratch build: flowtime 290,567-296,190 when the cost was moves(start -> h) + moves(h -> goal),
-// 203,588-208,266 nearest to the goal). When the free cells are fewer than the robots that need one and
-// `in_place` is set, robots first hold their own goal in robot order, then spare cells join the holding
-// cells, then robots hold their start, until the rest fit (StagingOptions::hold_in_place); h_i is then the
-// robot's goal or start, not a holding cell, or a spare cell. Empty when the cells cannot take every robot, a
-// robot reaches none, or the deadline passed (polled per robot).
+// the robot whose goal lies farthest from the lattice cells choosing first (ties in index
+// order; src/staging.cpp). A cell near the goal keeps the second half short and the joined
+// plan's arrivals early (warehouse-10-20-10-2-1 random-1..4 at N = 1000, a scratch build:
+// flowtime 290,567-296,190 when the cost was moves(start -> h) + moves(h -> goal),
+// 203,588-208,266 nearest to the goal). When the free cells are fewer than the robots that
+// need one and `in_place` is set, robots first hold their own goal in robot order, then spare
+// cells join the holding cells, then robots hold their start, until the rest fit
+// (StagingOptions::hold_in_place); h_i is then the robot's goal or start, not a holding cell,
+// or a spare cell. Empty when the cells cannot take every robot, a robot reaches none, or the
+// deadline passed (polled per robot).
 std::vector<Cell> assign_holding(const RoutingGraph& graph, const std::vector<Cell>& holding,
                                  const Instance& inst, const Termination& stop, bool in_place = false);
 
