@@ -165,8 +165,8 @@ class RestHub {
 // Robots beyond the holding cells: assign_holding() with holding in place. Checks that every
 // robot has a cell of its own, the lattice's or its goal or start or a spare cell, as few as
 // needed beyond the lattice, and that no way the lattice leaves is lost, also into and out of
-// each spare cell; that solve() plans through them validly. Returns the robots on spare cells.
-// Robots beyond the lattice: on a spare cell, and holding their start (not also their goal).
+// each spare cell; that solve() plans through them validly. Returns how many robots beyond the
+// lattice hold a spare cell and how many their start (not also their goal).
 struct HeldCounts {
   std::size_t spare = 0, starts = 0;
 };
@@ -272,7 +272,7 @@ TEST(Staging, RobotsHoldTheirGoalASpareCellOrTheirStartWhenTheHoldingCellsAreToo
 
 // Stress seed 925 (tests/data/stress-925.*, irregular): 213 robots on a 70x35 map whose shelf
 // rows are full of one-cell pockets, and no lattice cell. Counting a held start as blocked in
-// both halves, the cells that cut nothing fell one short (134 robots, 133 spare cells) and no
+// both halves, the cells that cut nothing fell one short (135 robots, 134 spare cells) and no
 // attempt solved it in 10 s; a held start is blocked only while the first half needs its ways.
 TEST(Staging, HeldStartsAreCheckedForTheFirstHalfOnly) {
   const auto [inst, bg] = testutil::data_instance("stress-925.map", "stress-925.scen", 213);
@@ -287,7 +287,7 @@ TEST(Staging, HeldStartsAreCheckedForTheFirstHalfOnly) {
 // The robot whose goal lies farthest from every holding cell chooses first. A corridor with
 // holding cells at x = 0 and x = 4: robot 1's goal (x = 9) is 5 moves from the nearer one,
 // robot 0's (x = 3) 1 move; in robot order robot 0 would take x = 4 and robot 1 walk 9 moves
-// back. Robots 2 and 3 tie (goals 1 move from x = 0 and x = 4): robot order between them.
+// back. A second fleet checks that robots at the same distance choose in robot order.
 TEST(Staging, TheRobotWhoseGoalIsFarthestFromTheHoldingCellsChoosesFirst) {
   const Grid grid = testutil::grid_from({".........."});
   const RoutingGraph graph = RoutingGraph::from_moves(
