@@ -35,6 +35,7 @@ struct PlanArgs {
   std::string staging = "on";
   std::string hold_in_place = "on";
   std::string prioritized = "on";
+  std::string improve_replan = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -83,6 +84,7 @@ int run_plan(PlanArgs& args) {
   args.options.staging.hold_in_place = args.hold_in_place != "off";
   if (args.hold_in_place == "first") args.options.staging.first_beyond_lattice_from = 1;
   args.options.prioritize = args.prioritized == "on";
+  args.options.improvement.replan_first_half = args.improve_replan == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -105,9 +107,12 @@ int run_plan(PlanArgs& args) {
                          : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
                      : std::string("unused"),
-      m.improve.used ? fmt::format("{}->{}:{}_of_{}_kept", m.improve.flowtime_before,
-                                   m.improve.flowtime_after, m.improve.accepted, m.improve.iterations)
-                     : std::string("unused"));
+      m.improve.used
+          ? fmt::format("{}->{}:{}_of_{}_kept{}", m.improve.flowtime_before, m.improve.flowtime_after,
+                        m.improve.accepted, m.improve.iterations,
+                        m.improve.replan.kept ? fmt::format(":replanned_{}", m.improve.replan.flowtime)
+                                              : std::string())
+          : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
   meta.map_file = std::filesystem::path(args.map).filename().string();
@@ -272,6 +277,12 @@ void add_plan_command(CLI::App& app, Runner& run) {
          "--improve-threads", args->options.improvement.threads,
          "searchers of --improve replanning at once, in rounds (the same plan for a seed and a count)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
+  cmd->add_option(
+         "--improve-replan", args->improve_replan,
+         "stay: when the plan is staged, --improve first replans every robot from the staged plan's "
+         "first half (starts -> holding cells), deepest goals first, and keeps that plan when shorter")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");

@@ -52,6 +52,7 @@ add_library(tracs
   scheduler_watchdog.cpp
   solution.cpp
   space_time_search.cpp
+  staged_replan.cpp
   staging.cpp
   switchable_order.cpp
   solution_io.cpp

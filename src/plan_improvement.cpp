@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "lns.hpp"
+#include "staged_replan.hpp"
 
 namespace tracs {
 namespace {
@@ -189,11 +190,29 @@ void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const 
 
 ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
                            std::vector<std::vector<Cell>>& paths, const ImproveOptions& options,
-                           const Termination* stop) {
+                           const Termination* stop, const std::vector<std::vector<Cell>>* first_half) {
   const Clock::time_point t0 = Clock::now();
   ImproveReport report;
   const MoveTable moves(graph);
   const std::int32_t horizon = search_horizon(stop);
+  const Limits limits{options, stop, options.time_s > 0,
+                      t0 + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(std::max(0.0, options.time_s)))};
+  std::int64_t given = -1;  // the flowtime of the plan given, when the replanning replaced it
+  if (first_half != nullptr && options.replan_first_half) {
+    improve_detail::ReplanLimits rl;
+    rl.horizon = horizon;
+    rl.max_expansions = std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
+    rl.time_up = [&] {
+      return (stop != nullptr && stop->time_up()) || (limits.timed && Clock::now() >= limits.until);
+    };
+    if (limits.timed) rl.max_ms = options.replan_share * 1000 * options.time_s;
+    std::vector<std::vector<Cell>> before = paths;
+    if (improve_detail::replan_from_first_half(moves, inst, *first_half, paths, rl, report.replan)) {
+      given = 0;
+      for (const auto& p : before) given += static_cast<std::int64_t>(p.size()) - 1;
+    }
+  }
   const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
   std::vector<std::unique_ptr<Lns>> lns;
   for (std::size_t j = 0; j < threads; ++j) {
@@ -208,16 +227,17 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   }
   report.flowtime_before = report.flowtime_after = lns[0]->flowtime();
   report.trace.emplace_back(since(t0), report.flowtime_before);
-  const Limits limits{options, stop, options.time_s > 0,
-                      t0 + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(std::max(0.0, options.time_s)))};
+  if (given >= 0) {  // the profile starts from the plan given, the replanned one after it
+    report.flowtime_before = given;
+    report.trace.insert(report.trace.begin(), {0.0, given});
+  }
   if (threads == 1) {
     run_serial(*lns[0], limits, t0, report);
   } else {
     run_rounds(lns, inst.size(), limits, t0, report);
   }
   report.flowtime_after = lns[0]->flowtime();
-  if (report.accepted > 0) paths = lns[0]->paths();
+  if (report.accepted > 0) paths = lns[0]->paths();  // else `paths` holds the replanned plan, if any
   report.ms = since(t0);
   report.trace.emplace_back(report.ms, report.flowtime_after);
   return report;

@@ -273,9 +273,11 @@ struct DirectRoutes {
 
 // Everything solve() does between the routes and the metrics: the attempts in order, then
 // the last search. `res` gets the reports; the best result comes back.
+// A staged plan's first half goes to `first_half` when the improvement phase will replan from it.
 ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                             const Termination& stop, Clock::time_point clock_start,
-                            const std::function<bool()>& route, DirectRoutes& routes, PlanResult& res) {
+                            const std::function<bool()>& route, DirectRoutes& routes, PlanResult& res,
+                            std::vector<std::vector<Cell>>& first_half) {
   const bool stay = options.variant == Variant::kStay;
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
@@ -355,7 +357,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
         : kind == Attempt::kPrioritized ? prioritize(graph, inst, a, stop, res.metrics.prioritized)
         : kind == Attempt::kStaging
             ? stage_and_plan(graph, inst, holding_once().cells, holding_once().assigned, a, clock_start, stop,
-                             res.metrics.staging)
+                             res.metrics.staging,
+                             options.improve && options.improvement.replan_first_half ? &first_half : nullptr)
             : schedule_and_finish(store, graph, inst, a, stop,
                                   a.avoid_goals && stay ? routes.refined : routes.raw, report,
                                   k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
@@ -448,7 +451,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   };
 
   const Clock::time_point t1 = Clock::now();
-  ScheduleResult best = run_attempts(graph, inst, options, stop, clock_start, route, routes, res);
+  std::vector<std::vector<Cell>> first_half;  // of a staged plan, for the improvement phase
+  ScheduleResult best = run_attempts(graph, inst, options, stop, clock_start, route, routes, res, first_half);
   res.status = best.status;
   res.message = std::move(best.message);
   if (res.metrics.attempts > 1 && res.status != PlanStatus::kSolved) {
@@ -471,9 +475,12 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
     // polling the deadline, and a plan that is solved must not end as time_limit there.
     const Termination improve_stop(
         options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s, max_steps, clock_start);
-    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &improve_stop);
+    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &improve_stop,
+                                       first_half.empty() ? nullptr : &first_half);
     res.metrics.improve.used = true;
-    if (res.metrics.improve.accepted > 0) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
+      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    }
   }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;

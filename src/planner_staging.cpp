@@ -72,7 +72,8 @@ PlanResult plan_half_without(const RoutingGraph& graph, const std::vector<Cell>&
 ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
                               const std::vector<Cell>& holding, const std::vector<Cell>& assigned,
                               const PlanOptions& options, Clock::time_point clock_start,
-                              const Termination& stop, StagingReport& report) {
+                              const Termination& stop, StagingReport& report,
+                              std::vector<std::vector<Cell>>* first_half) {
   const Clock::time_point t0 = Clock::now();
   report.used = true;
   ScheduleResult out;
@@ -138,6 +139,7 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
                             stop.max_steps()));
   }
   report.status = out.status = PlanStatus::kSolved;
+  if (first_half != nullptr) *first_half = forward.solution.paths;
   report.ms = ms_since(t0);
   return out;
 }

@@ -49,7 +49,7 @@ void SpaceTimeSearch::clear_nodes() {
 }
 
 bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,
-                           std::int32_t goal, const SearchLimits& limits, DensePath& out) {
+                           std::int32_t goal, const SearchLimits& limits, DensePath& out, std::int32_t from) {
   nodes_.clear();
   open_.clear();
   clear_nodes();
@@ -57,7 +57,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
   if (dist[static_cast<std::size_t>(start)] == GoalDistances::kUnreachable || ready > limits.horizon)
     return false;
-  if (occ.occupant(start, 0) >= 0) return false;
+  if (from < 0 || occ.occupant(start, from) >= 0) return false;
   // f: the earliest step the goal can be reached and kept from (v at t); consistent, as every
   // move takes a step and gets at most one cell closer.
   const auto f_of = [&](std::int32_t v, std::int32_t t) {
@@ -87,9 +87,9 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   };
   {
     const Stays& s0 = occ.stays(start);
-    const auto k0 =
-        std::upper_bound(s0.begin(), s0.end(), 0, [](std::int32_t t, const auto& x) { return t < x.first; });
-    push(start, static_cast<std::int32_t>(k0 - s0.begin()), 0, -1);
+    const auto k0 = std::upper_bound(s0.begin(), s0.end(), from,
+                                     [](std::int32_t t, const auto& x) { return t < x.first; });
+    push(start, static_cast<std::int32_t>(k0 - s0.begin()), from, -1);
   }
   while (!open_.empty() && expanded_ < limits.max_expansions) {
     std::pop_heap(open_.begin(), open_.end(), later);
@@ -108,6 +108,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
         std::fill(out.begin() + x.t, out.begin() + until + 1, x.v);
         until = x.t - 1;
       }
+      std::fill(out.begin(), out.begin() + from, start);
       return true;
     }
     ++expanded_;

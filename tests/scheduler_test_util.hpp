@@ -19,6 +19,15 @@ namespace tracs::testutil {
 
 inline Grid grid_from(const std::vector<std::string>& rows) { return testing::grid_of(rows); }
 
+// Every move between free neighbours allowed (a graph open in every direction).
+inline RoutingGraph open_graph(const Grid& grid) {
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
+  for (Cell c = 0; c < static_cast<Cell>(mask.size()); ++c) {
+    if (grid.is_free(c)) mask[static_cast<std::size_t>(c)] = kEast | kWest | kSouth | kNorth;
+  }
+  return RoutingGraph::from_moves(grid, std::move(mask));
+}
+
 // Rows drive east on even y and west on odd y, columns south on even x and north on odd x:
 // the classic alternating street grid, restricted to free neighbours.
 inline std::vector<std::uint8_t> alternating_moves(const Grid& g) {

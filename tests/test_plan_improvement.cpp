@@ -17,14 +17,7 @@ namespace {
 
 using testutil::at;
 
-// Every move between free neighbours allowed.
-RoutingGraph open_graph(const Grid& grid) {
-  std::vector<std::uint8_t> mask(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
-  for (Cell c = 0; c < static_cast<Cell>(mask.size()); ++c) {
-    if (grid.is_free(c)) mask[static_cast<std::size_t>(c)] = kEast | kWest | kSouth | kNorth;
-  }
-  return RoutingGraph::from_moves(grid, std::move(mask));
-}
+using testutil::open_graph;
 
 using testutil::instance_of;
 
@@ -166,6 +159,7 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_FALSE(plain.metrics.improve.used);
   opt.improve = true;
   opt.improvement = iterations(300);
+  opt.improvement.replan_first_half = false;  // the neighbourhoods alone (test_staged_replan.cpp)
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   const ImproveReport& r = res.metrics.improve;
@@ -205,6 +199,7 @@ TEST(PlanImprovement, ParallelRoundsKeepThePlanValidAndTheSameForASeed) {
   opt.improve = true;
   opt.improvement = iterations(300);
   opt.improvement.threads = 2;
+  opt.improvement.replan_first_half = false;
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   const ImproveReport& r = res.metrics.improve;

@@ -35,6 +35,27 @@ struct ImproveOptions {
   // Searchers replanning at once, in rounds: each round a few neighbourhoods per searcher,
   // the gains taken in order where they still fit (1: the plain loop).
   std::size_t threads = 1;
+  // Given the first half of a staged plan: first replan every robot from it, one at a time
+  // (src/staged_replan.hpp), and keep that plan when it is shorter; the search goes on from the
+  // better of the two. Within the same time and deadline; when timed, it gives up early where
+  // it would take more than `replan_share` of the time (large fleets).
+  bool replan_first_half = true;
+  double replan_share = 0.8;
+};
+
+// The replanning from a staged plan's first half (ImproveOptions::replan_first_half).
+struct ReplanReport {
+  bool used = false;  // a first half was given and the phase ran
+  bool kept = false;  // its plan was shorter and replaced the one given
+  // The time ran out before it was done, or would have (at the pace of its first robots, past
+  // its share of the time); the plan given stays. Else when not kept: the rounds ran out with
+  // robots still stuck, or its plan was not shorter.
+  bool cut_short = false;
+  // Robots by their new path: straight from the start, by way of their first half, or their
+  // path in the plan given (then the robots in its way were replanned around it, in rounds).
+  std::size_t direct = 0, via_holding = 0, staged = 0, rounds = 0;
+  std::int64_t flowtime = 0;  // of its plan, when it made one
+  double ms = 0;
 };
 
 struct ImproveReport {
@@ -43,6 +64,7 @@ struct ImproveReport {
   std::array<std::size_t, 3> accepted_by{};  // by rule: delayed robot, area, random
   std::int64_t flowtime_before = 0, flowtime_after = 0;
   bool cut_short = false;  // the deadline of `stop` (not the budget or the bound) ended it
+  ReplanReport replan;     // the replanning before the search, when it ran
   double ms = 0;
   // The anytime profile: (ms since the phase began, flowtime) at the start, after the first
   // gain in each 50 ms, and at the end.
@@ -51,9 +73,12 @@ struct ImproveReport {
 
 // paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Improves it in
 // place (each path then ends at the robot's finish step) until the budget, the iteration bound
-// or `stop` (may be null). No finish step passes the step limit of `stop`.
+// or `stop` (may be null). No finish step passes the step limit of `stop`. `first_half` (may be
+// null): where the plan came from staging, its first half, first_half[i] from robot i's start
+// to its holding cell, conflict free with every robot staying on its last cell.
 ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
                            std::vector<std::vector<Cell>>& paths, const ImproveOptions& options = {},
-                           const Termination* stop = nullptr);
+                           const Termination* stop = nullptr,
+                           const std::vector<std::vector<Cell>>* first_half = nullptr);
 
 }  // namespace tracs

@@ -1,0 +1,49 @@
+// Replanning a staged plan from its first half, the first step of plan improvement
+// (plan_improvement.hpp; our addition, not in the TRACS paper).
+//
+// A staged plan (staging.hpp) sends every robot to a holding cell first and only then to its
+// goal; the detour and the wait at the holding cell cost most of its flowtime. The first half
+// alone (start -> holding cell, each robot staying there) is a plan in which nobody blocks an
+// aisle. Taking it as a table of placeholders, each robot in turn is replanned straight from
+// its start to its goal by safe-interval search around everyone else (robots already replanned
+// on their new paths, the others on their first half): prioritized planning whose lower
+// priorities wait out of the way in the open areas. The robots whose goals lie deepest (most
+// moves from the holding cells) go first, so that a goal parked early walls in no later one.
+// A robot that finds no direct path keeps its first half and goes on from its holding cell; one
+// that finds neither takes its path in the staged plan, and the robots in that path's way are
+// replanned around it, for a few rounds.
+//
+// warehouse-10-20-10-2-1, N = 1000, random-1..4 (scratch driver): the staged plans' 2.2x the
+// lower bound become 1.58-1.67x in about 0.5 s, where the neighbourhood search alone is at
+// about 1.8x; from there it reaches 1.5x after 1.1-1.5 s in all instead of about 2.4 s.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "tracs/goal_distances.hpp"
+#include "tracs/instance.hpp"
+#include "tracs/plan_improvement.hpp"
+
+namespace tracs::improve_detail {
+
+struct ReplanLimits {
+  std::int32_t horizon = 0;        // no path may end after this step
+  std::size_t max_expansions = 0;  // per search
+  int rounds = 8;                  // of robots replanned around staged paths
+  std::function<bool()> time_up;   // polled per robot; true ends the phase, the plan unchanged
+  // Milliseconds the first pass may take (0: no bound); every 64 robots it checks that at its
+  // pace so far it would finish within them, and ends the phase (the plan unchanged) when not,
+  // so that the search after it keeps most of the time on large fleets.
+  double max_ms = 0;
+};
+
+// first_half[i]: robot i's path from its start to where it waits (it stays there), conflict
+// free among all robots; paths: a valid stay plan. Replaces `paths` and returns true when the
+// replanned plan has the lower flowtime; `report` says how it went either way.
+bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
+                            const std::vector<std::vector<Cell>>& first_half,
+                            std::vector<std::vector<Cell>>& paths, const ReplanLimits& limits,
+                            ReplanReport& report);
+
+}  // namespace tracs::improve_detail
