@@ -92,9 +92,11 @@ struct PlanOptions {
   // stay: then improve the solved plan by large neighbourhood search (plan_improvement.hpp) for
   // improvement.time_s seconds and/or improvement.iterations neighbourhoods, and at most until
   // nine tenths of the time limit (the rest is for the metrics and the self-check); every plan
-  // it keeps is valid. Off by default: it is an anytime phase that trades
+  // it keeps is valid. A staged plan is first replanned from its first half
+  // (ImproveOptions::replan_first_half). Off by default: it is an anytime phase that trades
   // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.22x the lower
-  // bound after about 26 ms, 1.5x after about 2.6 s of improvement, 1.38x after 5 s; session 20).
+  // bound after about 26 ms; then 1.63x after about 0.3 s of improvement, 1.5x after about
+  // 1.05 s, 1.375x after 5 s; session 21).
   bool improve = false;
   ImproveOptions improvement;
   bool validate = true;  // run the independent validator on the result (not timed)
