@@ -53,7 +53,10 @@ class Replanner {
         staged_(std::move(staged)),
         paths_(first_),
         way_(paths_.size(), Way::kFirstHalf) {
-    dist_.set_memory_bound(std::size_t{256} << 20);
+    // One scratch table, filled again per search: each robot searches once or a few times, and
+    // keeping a table per robot (23 MB on warehouse-10-20-10-2-1 at N = 1000) saved no time
+    // there (median replanning 272 ms against 268 ms, 7 runs each).
+    dist_.set_memory_bound(1);
     for (std::size_t i = 0; i < paths_.size(); ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
   }
 
@@ -78,6 +81,7 @@ class Replanner {
   bool direct(std::int32_t r, DensePath& out);
   bool via_first_half(std::int32_t r, DensePath& out);
   SearchLimits search_limits() const { return {limits_.horizon, limits_.max_expansions}; }
+  bool out_of_time() const { return limits_.time_up && limits_.time_up(); }
 
   const MoveTable& moves_;
   const ReplanLimits& limits_;
@@ -155,7 +159,7 @@ bool Replanner::first_pass(const std::vector<std::int32_t>& order) {
   const auto t0 = std::chrono::steady_clock::now();
   DensePath path;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    if (limits_.time_up && limits_.time_up()) return false;
+    if (out_of_time()) return false;
     if (limits_.max_ms > 0 && k > 0 && k % 64 == 0) {  // at this pace, would it finish in time?
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -165,15 +169,15 @@ bool Replanner::first_pass(const std::vector<std::int32_t>& order) {
   }
   // Once more for the robots left, now that every other robot has its new path: about a third
   // of them find one (warehouse-10-20-10-2-1, N = 1000, random-1..5).
-  std::erase_if(stuck_, [&](std::int32_t r) { return replan(r, path); });
-  return true;
+  std::erase_if(stuck_, [&](std::int32_t r) { return !out_of_time() && replan(r, path); });
+  return !out_of_time();
 }
 
 bool Replanner::settle(const std::vector<std::int32_t>& order) {
   std::vector<std::uint8_t> in_table(paths_.size(), 1);
   DensePath path;
   while (!stuck_.empty()) {
-    if (report_.rounds == static_cast<std::size_t>(limits_.rounds)) return false;
+    if (report_.rounds == static_cast<std::size_t>(limits_.rounds) || out_of_time()) return false;
     ++report_.rounds;
     // The stuck robots on their staged paths (valid among all the staged robots), and the
     // others that stand in the way of one of them out of the table.
@@ -199,7 +203,7 @@ bool Replanner::settle(const std::vector<std::int32_t>& order) {
     }
     stuck_.clear();
     for (const std::int32_t r : in_way) {
-      if (limits_.time_up && limits_.time_up()) return false;
+      if (out_of_time()) return false;
       if (!direct(r, path)) {
         stuck_.push_back(r);  // out of the table until it takes its staged path
         continue;
@@ -230,7 +234,8 @@ bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
   std::optional<std::vector<DensePath>> first = dense(moves, first_half), staged = dense(moves, paths);
   if (!first || !staged || first->size() != inst.size() || staged->size() != inst.size()) return done(false);
   for (std::size_t i = 0; i < inst.size(); ++i) {
-    if ((*first)[i].front() != moves.id(inst.starts[i])) return done(false);
+    if ((*first)[i].front() != moves.id(inst.starts[i]) || (*staged)[i].back() != moves.id(inst.goals[i]))
+      return done(false);
   }
   const std::int64_t before = flowtime(*staged);
   Replanner replanner(moves, inst, std::move(*first), std::move(*staged), limits, report);
@@ -238,7 +243,9 @@ bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
   const bool finished = replanner.first_pass(order) && replanner.settle(order);
   replanner.count(report);
   if (!finished) {
-    report.cut_short = report.rounds < static_cast<std::size_t>(limits.rounds);  // else the rounds ran out
+    // The time, or the pace of the first pass (it gives up before any round), ended it; else
+    // the rounds ran out with robots still stuck.
+    report.cut_short = report.rounds == 0 || (limits.time_up && limits.time_up());
     return done(false);
   }
   report.flowtime = flowtime(replanner.paths());

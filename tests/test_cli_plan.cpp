@@ -138,6 +138,46 @@ TEST(CliPlan, RobotsHoldInPlaceBeyondTheHoldingCells) {
   EXPECT_EQ(test::run_cli(plan + " --hold-in-place sometimes").code, 2);
 }
 
+TEST(CliPlan, ImproveReplansAStagedPlanFromItsFirstHalf) {
+  // The small warehouse above with its robots staged (some holding their goal or start): the
+  // improvement replans them from the first half first, says so, and the plan validates.
+  test::TempDir dir("plan-replan");
+  const std::string map = dir.path("w.map"), scen = dir.path("w.scen"), js = dir.path("p.json");
+  ASSERT_EQ(
+      test::run_cli("generate warehouse -o " + map + " --block-rows 4 --block-cols 3 --workstation-width 6")
+          .code,
+      0);
+  ASSERT_EQ(test::run_cli("generate scen --map " + map + " -n 78 --seed 7 -o " + scen).code, 0);
+  const std::string plan = "plan --map " + map + " --scen " + scen +
+                           " -N 78 --hold-in-place first --improve-iterations 5 --json " + js;
+  const auto r = test::run_cli(plan);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("staging=solved"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(":replanned_"), std::string::npos) << r.output;
+  {
+    std::ifstream in(js);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_TRUE(j["params"]["improve_replan"].get<bool>());
+    const auto& rp = j["metrics"]["improve"]["replan"];
+    EXPECT_TRUE(rp["used"].get<bool>());
+    EXPECT_TRUE(rp["kept"].get<bool>());
+    EXPECT_EQ(rp["direct"].get<int>() + rp["via_holding"].get<int>() + rp["staged"].get<int>(), 78);
+    EXPECT_LT(rp["flowtime"].get<long long>(), j["metrics"]["improve"]["flowtime_before"].get<long long>());
+  }
+  const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 78 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
+  const auto off = test::run_cli(plan + " --improve-replan off");
+  ASSERT_EQ(off.code, 0) << off.output;
+  EXPECT_EQ(off.output.find(":replanned_"), std::string::npos) << off.output;
+  {
+    std::ifstream in(js);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_FALSE(j["params"]["improve_replan"].get<bool>());
+    EXPECT_FALSE(j["metrics"]["improve"]["replan"]["used"].get<bool>());
+  }
+  EXPECT_EQ(test::run_cli(plan + " --improve-replan maybe").code, 2);
+}
+
 TEST(CliPlan, VanishWritesJsonThatValidates) {
   test::TempDir dir("plan-vanish");
   const std::string js = dir.path("p.json");
