@@ -160,10 +160,14 @@ bool Replanner::first_pass(const std::vector<std::int32_t>& order) {
   DensePath path;
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (out_of_time()) return false;
-    if (limits_.max_ms > 0 && k > 0 && k % 64 == 0) {  // at this pace, would it finish in time?
+    // At this pace, would it finish in time? Asked every 64 robots, and after every robot once a
+    // twentieth of the time is gone (a few searches can take that long on the largest maps).
+    if (limits_.max_ms > 0 && k > 0) {
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (ms * static_cast<double>(order.size()) / static_cast<double>(k) > limits_.max_ms) return false;
+      const bool ask = k % 64 == 0 || ms > 0.05 * limits_.max_ms;
+      if (ask && ms * static_cast<double>(order.size()) / static_cast<double>(k) > limits_.max_ms)
+        return false;
     }
     if (!replan(order[k], path)) stuck_.push_back(order[k]);
   }

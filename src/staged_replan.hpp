@@ -32,9 +32,10 @@ struct ReplanLimits {
   std::size_t max_expansions = 0;  // per search
   int rounds = 8;                  // of robots replanned around staged paths
   std::function<bool()> time_up;   // polled per robot; true ends the phase, the plan unchanged
-  // Milliseconds the first pass may take (0: no bound); every 64 robots it checks that at its
-  // pace so far it would finish within them, and ends the phase (the plan unchanged) when not,
-  // so that the search after it keeps most of the time on large fleets.
+  // Milliseconds the first pass may take (0: no bound); every 64 robots, and after every robot
+  // once a twentieth of them is gone, it checks that at its pace so far it would finish within
+  // them, and ends the phase (the plan unchanged) when not, so that the search after it keeps
+  // most of the time on large fleets.
   double max_ms = 0;
 };
 

@@ -100,7 +100,8 @@ TEST(StagedReplan, LeavesThePlanAloneWithAForeignFirstHalfOrWhenSwitchedOff) {
 }
 
 TEST(StagedReplan, GivesUpWithinItsShareOfTheTime) {
-  // A budget over before the first robot: the replanning ends at once, the plan stays.
+  // A budget far too short for it (its first guess at its time is past it, and the budget is
+  // over before the first robot): the replanning does not begin, and the plan stays.
   const TwoRows m;
   Paths paths = m.staged();
   const Paths first = m.first_half();
