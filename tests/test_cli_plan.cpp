@@ -109,15 +109,26 @@ TEST(CliPlan, PrioritizedPlanningIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --prioritized-states 0").code, 2);
 }
 
+// A small warehouse with 64 holding cells and a scen of 78 robots, written into `dir`: staged,
+// some of them hold their goal or start. `made` false when a command failed.
+struct HeldWarehouse {
+  std::string map, scen;
+  bool made = false;
+};
+HeldWarehouse held_warehouse(const test::TempDir& dir) {
+  HeldWarehouse w{dir.path("w.map"), dir.path("w.scen")};
+  w.made =
+      test::run_cli("generate warehouse -o " + w.map + " --block-rows 4 --block-cols 3 --workstation-width 6")
+              .code == 0 &&
+      test::run_cli("generate scen --map " + w.map + " -n 78 --seed 7 -o " + w.scen).code == 0;
+  return w;
+}
+
 TEST(CliPlan, RobotsHoldInPlaceBeyondTheHoldingCells) {
-  // A small warehouse with 64 holding cells and 78 robots: some hold their goal or start.
   test::TempDir dir("plan-hold");
-  const std::string map = dir.path("w.map"), scen = dir.path("w.scen"), js = dir.path("p.json");
-  ASSERT_EQ(
-      test::run_cli("generate warehouse -o " + map + " --block-rows 4 --block-cols 3 --workstation-width 6")
-          .code,
-      0);
-  ASSERT_EQ(test::run_cli("generate scen --map " + map + " -n 78 --seed 7 -o " + scen).code, 0);
+  const auto [map, scen, made] = held_warehouse(dir);
+  ASSERT_TRUE(made);
+  const std::string js = dir.path("p.json");
   const std::string plan = "plan --map " + map + " --scen " + scen + " -N 78 --json " + js;
   const auto r = test::run_cli(plan + " --hold-in-place first");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -139,15 +150,12 @@ TEST(CliPlan, RobotsHoldInPlaceBeyondTheHoldingCells) {
 }
 
 TEST(CliPlan, ImproveReplansAStagedPlanFromItsFirstHalf) {
-  // The small warehouse above with its robots staged (some holding their goal or start): the
+  // The small warehouse with its robots staged (some holding their goal or start): the
   // improvement replans them from the first half first, says so, and the plan validates.
   test::TempDir dir("plan-replan");
-  const std::string map = dir.path("w.map"), scen = dir.path("w.scen"), js = dir.path("p.json");
-  ASSERT_EQ(
-      test::run_cli("generate warehouse -o " + map + " --block-rows 4 --block-cols 3 --workstation-width 6")
-          .code,
-      0);
-  ASSERT_EQ(test::run_cli("generate scen --map " + map + " -n 78 --seed 7 -o " + scen).code, 0);
+  const auto [map, scen, made] = held_warehouse(dir);
+  ASSERT_TRUE(made);
+  const std::string js = dir.path("p.json");
   const std::string plan = "plan --map " + map + " --scen " + scen +
                            " -N 78 --hold-in-place first --improve-iterations 5 --json " + js;
   const auto r = test::run_cli(plan);
