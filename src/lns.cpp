@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <optional>
 
 namespace tracs::improve_detail {
 
@@ -31,13 +32,9 @@ bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst
   exact_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 63) == 0 && stop != nullptr && stop->time_up()) return false;
-    DensePath& p = paths_[i];
-    for (Cell c : paths[i]) {
-      if (!grid_.is_free(c) || moves_.id(c) < 0) return false;
-      p.push_back(moves_.id(c));
-    }
-    if (p.empty() || p.back() != moves_.id(inst.goals[i])) return false;
-    while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
+    std::optional<DensePath> p = dense_path(grid_, moves_, paths[i]);
+    if (!p || p->back() != moves_.id(inst.goals[i])) return false;
+    paths_[i] = std::move(*p);
     const Point s = grid_.point(inst.starts[i]), g = grid_.point(inst.goals[i]);
     lb_[i] = std::abs(s.x - g.x) + std::abs(s.y - g.y);
   }

@@ -26,17 +26,6 @@ constexpr double kTraceMs = 50;  // the anytime profile's spacing
 // scratch table again.
 constexpr std::size_t kDistanceBytes = std::size_t{256} << 20;
 
-// The sum of finish steps (each path's step from which it stays on its last cell).
-std::int64_t finish_sum(const std::vector<std::vector<Cell>>& paths) {
-  std::int64_t s = 0;
-  for (const auto& p : paths) {
-    std::size_t k = p.size();
-    while (k > 1 && p[k - 2] == p.back()) --k;
-    s += static_cast<std::int64_t>(k) - 1;
-  }
-  return s;
-}
-
 // A first guess at the replanning's time, from where it was measured: 220-310 ms for 1,000
 // robots on 5,699 cells (warehouse-10-20-10-2-1), about 50 ns per robot and cell; 19.7 s for
 // 4,976 robots on the 49,755 cells of the 207x457 preset, 80 ns. It is skipped when the guess
@@ -227,11 +216,12 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
       return (stop != nullptr && stop->time_up()) || (limits.timed && Clock::now() >= limits.until);
     };
     if (limits.timed) rl.max_ms = options.replan_share * 1000 * options.time_s;
-    const std::int64_t before = finish_sum(paths);
     if (rl.max_ms > 0 && replan_guess_ms(inst.size(), moves.size()) > 4 * rl.max_ms) {
       report.replan.used = report.replan.cut_short = true;  // far past its share: not begun
-    } else if (improve_detail::replan_from_first_half(moves, inst, *first_half, paths, rl, report.replan)) {
-      given = before;
+    } else {
+      given =
+          improve_detail::replan_from_first_half(graph, moves, inst, *first_half, paths, rl, report.replan)
+              .value_or(-1);
     }
   }
   const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);

@@ -108,8 +108,7 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
     report.held_goals += held_goal[i];
     report.held_starts += held_start[i] && !held_goal[i];
   }
-  const PlanResult forward =
-      plan_half_without(graph, inst.starts, assigned, held_start, options, clock_start);
+  PlanResult forward = plan_half_without(graph, inst.starts, assigned, held_start, options, clock_start);
   const auto half_failed = [&](const PlanResult& r, const char* which) {
     const PlanStatus s =
         r.status == PlanStatus::kTimeLimit ? PlanStatus::kTimeLimit : PlanStatus::kNoProgress;
@@ -139,7 +138,7 @@ ScheduleResult stage_and_plan(const RoutingGraph& graph, const Instance& inst,
                             stop.max_steps()));
   }
   report.status = out.status = PlanStatus::kSolved;
-  if (first_half != nullptr) *first_half = forward.solution.paths;
+  if (first_half != nullptr) *first_half = std::move(forward.solution.paths);  // joined already
   report.ms = ms_since(t0);
   return out;
 }

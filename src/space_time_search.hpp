@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,21 @@ inline std::vector<std::vector<Cell>> cell_paths(const MoveTable& moves,
     for (std::int32_t v : dense[i]) out[i].push_back(moves.cell(v));
   }
   return out;
+}
+
+// A path of grid cells as dense ids, without its waits on its last cell; nothing when it is
+// empty or leaves the graph's cells.
+inline std::optional<DensePath> dense_path(const Grid& grid, const MoveTable& moves,
+                                           const std::vector<Cell>& path) {
+  DensePath p;
+  p.reserve(path.size());
+  for (const Cell c : path) {
+    if (!grid.is_free(c) || moves.id(c) < 0) return std::nullopt;
+    p.push_back(moves.id(c));
+  }
+  if (p.empty()) return std::nullopt;
+  while (p.size() > 1 && p[p.size() - 2] == p.back()) p.pop_back();
+  return p;
 }
 
 struct SearchLimits {

@@ -3,30 +3,26 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <limits>
 #include <numeric>
 #include <optional>
 
+#include "move_distances.hpp"
 #include "occupancy_table.hpp"
 #include "space_time_search.hpp"
 
 namespace tracs::improve_detail {
 namespace {
 
-// Dense paths, each without the waits on its last cell; nothing when a cell is not on the
-// graph or a path is empty.
-std::optional<std::vector<DensePath>> dense(const MoveTable& moves,
+// dense_path() of each; nothing when one is not a path on the graph's cells.
+std::optional<std::vector<DensePath>> dense(const Grid& grid, const MoveTable& moves,
                                             const std::vector<std::vector<Cell>>& paths) {
-  std::vector<DensePath> out(paths.size());
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    for (const Cell c : paths[i]) {
-      const std::int32_t v = c >= 0 ? moves.id(c) : -1;
-      if (v < 0) return std::nullopt;
-      out[i].push_back(v);
-    }
-    if (out[i].empty()) return std::nullopt;
-    while (out[i].size() > 1 && out[i][out[i].size() - 2] == out[i].back()) out[i].pop_back();
+  std::vector<DensePath> out;
+  out.reserve(paths.size());
+  for (const auto& p : paths) {
+    std::optional<DensePath> d = dense_path(grid, moves, p);
+    if (!d) return std::nullopt;
+    out.push_back(std::move(*d));
   }
   return out;
 }
@@ -39,9 +35,11 @@ std::int64_t flowtime(const std::vector<DensePath>& paths) {
 
 class Replanner {
  public:
-  Replanner(const MoveTable& moves, const Instance& inst, std::vector<DensePath> first,
-            std::vector<DensePath> staged, const ReplanLimits& limits, ReplanReport& report)
-      : moves_(moves),
+  Replanner(const RoutingGraph& graph, const MoveTable& moves, const Instance& inst,
+            std::vector<DensePath> first, std::vector<DensePath> staged, const ReplanLimits& limits,
+            ReplanReport& report)
+      : graph_(graph),
+        moves_(moves),
         limits_(limits),
         report_(report),
         occ_(moves.size()),
@@ -83,6 +81,7 @@ class Replanner {
   SearchLimits search_limits() const { return {limits_.horizon, limits_.max_expansions}; }
   bool out_of_time() const { return limits_.time_up && limits_.time_up(); }
 
+  const RoutingGraph& graph_;
   const MoveTable& moves_;
   const ReplanLimits& limits_;
   ReplanReport& report_;
@@ -97,28 +96,22 @@ class Replanner {
 };
 
 std::vector<std::int32_t> Replanner::order() const {
-  // Moves from the nearest cell where a first half ends (other than the robot's goal).
-  constexpr std::int32_t kFar = std::numeric_limits<std::int32_t>::max();
-  std::vector<std::int32_t> depth(static_cast<std::size_t>(moves_.size()), kFar);
-  std::deque<std::int32_t> queue;
+  // Moves from the nearest cell where a first half ends (other than the robot's goal); a goal
+  // none of them reaches counts as deepest.
+  std::vector<Cell> ends;
   for (std::size_t i = 0; i < first_.size(); ++i) {
-    const std::int32_t h = first_[i].back();
-    if (h == goals_[i] || depth[h] == 0) continue;
-    depth[h] = 0;
-    queue.push_back(h);
+    if (first_[i].back() != goals_[i]) ends.push_back(moves_.cell(first_[i].back()));
   }
-  for (; !queue.empty(); queue.pop_front()) {
-    const std::int32_t v = queue.front();
-    for (const std::int32_t w : moves_.out(v)) {
-      if (depth[w] != kFar) continue;
-      depth[w] = depth[v] + 1;
-      queue.push_back(w);
-    }
+  const std::vector<std::int32_t> dist = moves_from_nearest(graph_, ends);
+  std::vector<std::int32_t> depth(first_.size());
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    const std::int32_t d = dist[moves_.cell(goals_[i])];
+    depth[i] = d < 0 ? std::numeric_limits<std::int32_t>::max() : d;
   }
   std::vector<std::int32_t> out(first_.size());
   std::iota(out.begin(), out.end(), 0);
   std::stable_sort(out.begin(), out.end(),
-                   [&](std::int32_t a, std::int32_t b) { return depth[goals_[a]] > depth[goals_[b]]; });
+                   [&](std::int32_t a, std::int32_t b) { return depth[a] > depth[b]; });
   return out;
 }
 
@@ -223,26 +216,29 @@ bool Replanner::settle(const std::vector<std::int32_t>& order) {
 
 }  // namespace
 
-bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
-                            const std::vector<std::vector<Cell>>& first_half,
-                            std::vector<std::vector<Cell>>& paths, const ReplanLimits& limits,
-                            ReplanReport& report) {
+std::optional<std::int64_t> replan_from_first_half(const RoutingGraph& graph, const MoveTable& moves,
+                                                   const Instance& inst,
+                                                   const std::vector<std::vector<Cell>>& first_half,
+                                                   std::vector<std::vector<Cell>>& paths,
+                                                   const ReplanLimits& limits, ReplanReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   report = ReplanReport{};
   report.used = true;
-  const auto done = [&](bool kept) {
-    report.kept = kept;
+  std::optional<std::int64_t> given;  // set when the replanned plan is kept
+  const auto done = [&] {
+    report.kept = given.has_value();
     report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return kept;
+    return given;
   };
-  std::optional<std::vector<DensePath>> first = dense(moves, first_half), staged = dense(moves, paths);
-  if (!first || !staged || first->size() != inst.size() || staged->size() != inst.size()) return done(false);
+  std::optional<std::vector<DensePath>> first = dense(graph.grid(), moves, first_half),
+                                        staged = dense(graph.grid(), moves, paths);
+  if (!first || !staged || first->size() != inst.size() || staged->size() != inst.size()) return done();
   for (std::size_t i = 0; i < inst.size(); ++i) {
     if ((*first)[i].front() != moves.id(inst.starts[i]) || (*staged)[i].back() != moves.id(inst.goals[i]))
-      return done(false);
+      return done();
   }
   const std::int64_t before = flowtime(*staged);
-  Replanner replanner(moves, inst, std::move(*first), std::move(*staged), limits, report);
+  Replanner replanner(graph, moves, inst, std::move(*first), std::move(*staged), limits, report);
   const std::vector<std::int32_t> order = replanner.order();
   const bool finished = replanner.first_pass(order) && replanner.settle(order);
   replanner.count(report);
@@ -250,12 +246,13 @@ bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
     // The time, or the pace of the first pass (it gives up before any round), ended it; else
     // the rounds ran out with robots still stuck.
     report.cut_short = report.rounds == 0 || (limits.time_up && limits.time_up());
-    return done(false);
+    return done();
   }
   report.flowtime = flowtime(replanner.paths());
-  if (report.flowtime >= before) return done(false);
+  if (report.flowtime >= before) return done();
   paths = cell_paths(moves, replanner.paths());
-  return done(true);
+  given = before;
+  return done();
 }
 
 }  // namespace tracs::improve_detail

@@ -18,7 +18,9 @@
 // about 1.8x; from there it reaches 1.5x after 1.1-1.5 s in all instead of about 2.4 s.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "tracs/goal_distances.hpp"
@@ -40,11 +42,13 @@ struct ReplanLimits {
 };
 
 // first_half[i]: robot i's path from its start to where it waits (it stays there), conflict
-// free among all robots; paths: a valid stay plan. Replaces `paths` and returns true when the
-// replanned plan has the lower flowtime; `report` says how it went either way.
-bool replan_from_first_half(const MoveTable& moves, const Instance& inst,
-                            const std::vector<std::vector<Cell>>& first_half,
-                            std::vector<std::vector<Cell>>& paths, const ReplanLimits& limits,
-                            ReplanReport& report);
+// free among all robots; paths: a valid stay plan; moves: the graph's MoveTable. Replaces
+// `paths` when the replanned plan has the lower flowtime and returns the flowtime of the plan
+// it replaced (nothing when it kept it); `report` says how it went either way.
+std::optional<std::int64_t> replan_from_first_half(const RoutingGraph& graph, const MoveTable& moves,
+                                                   const Instance& inst,
+                                                   const std::vector<std::vector<Cell>>& first_half,
+                                                   std::vector<std::vector<Cell>>& paths,
+                                                   const ReplanLimits& limits, ReplanReport& report);
 
 }  // namespace tracs::improve_detail

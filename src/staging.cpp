@@ -5,6 +5,7 @@
 #include <array>
 
 #include "held_in_place.hpp"
+#include "move_distances.hpp"
 #include "tracs/grid_connectivity.hpp"
 
 namespace tracs {
@@ -147,23 +148,11 @@ void keep_goal_cells(const std::vector<std::int32_t>& slot, const Instance& inst
 // from the lattice only (60,415,499 in robot order). Without a lattice, from the spare cells.
 std::vector<std::size_t> choosing_order(const RoutingGraph& graph, const std::vector<std::int32_t>& slot,
                                         std::size_t lattice, const Instance& inst) {
-  const Grid& grid = graph.grid();
-  std::vector<std::int32_t> dist(grid.size(), -1);  // -1: no holding cell reaches it, last
-  std::vector<Cell> queue;
-  for (Cell c = 0; c < static_cast<Cell>(grid.size()); ++c) {
-    if (slot[c] >= 0 && (lattice == 0 || static_cast<std::size_t>(slot[c]) < lattice))
-      dist[c] = 0, queue.push_back(c);
+  std::vector<Cell> sources;
+  for (Cell c = 0; c < static_cast<Cell>(slot.size()); ++c) {
+    if (slot[c] >= 0 && (lattice == 0 || static_cast<std::size_t>(slot[c]) < lattice)) sources.push_back(c);
   }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Cell c = queue[head];
-    for (Move m : kMoves) {
-      if (!(graph.moves(c) & m)) continue;
-      const Cell d = grid.step(c, m);
-      if (dist[d] >= 0) continue;
-      dist[d] = dist[c] + 1;
-      queue.push_back(d);
-    }
-  }
+  const std::vector<std::int32_t> dist = moves_from_nearest(graph, sources);  // -1: none reaches it, last
   std::vector<std::size_t> order(inst.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
