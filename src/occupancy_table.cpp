@@ -36,12 +36,10 @@ void OccupancyTable::remove(std::int32_t robot, const DensePath& path) {
 }
 
 std::int32_t OccupancyTable::occupant(std::int32_t v, std::int32_t t) const {
-  const auto& s = at_[static_cast<std::size_t>(v)];
-  auto it =
-      std::upper_bound(s.begin(), s.end(), t, [](std::int32_t x, const Stay& y) { return x < y.first; });
-  if (it == s.begin()) return -1;
-  --it;
-  return it->last >= t ? it->robot : -1;
+  const std::size_t k = first_after(v, t);
+  if (k == 0) return -1;
+  const Stay& s = at_[static_cast<std::size_t>(v)][k - 1];
+  return s.last >= t ? s.robot : -1;
 }
 
 bool OccupancyTable::fits(const DensePath& path) const {

@@ -36,6 +36,30 @@ class OccupancyTable {
     std::int32_t first, last, robot;  // steps first..last (kForever: parked)
   };
   const std::vector<Stay>& stays(std::int32_t v) const { return at_[static_cast<std::size_t>(v)]; }
+  // The index of the first stay on v that begins after step t (stays(v).size() when none).
+  // Branch-free: the searches' steps fall anywhere among a cell's stays, so a branching binary
+  // search mispredicts about every other probe (a quarter of SIPP's time went there).
+  std::size_t first_after(std::int32_t v, std::int32_t t) const {
+    const auto& s = at_[static_cast<std::size_t>(v)];
+    std::size_t n = s.size();
+    if (n == 0) return 0;
+    const Stay* base = s.data();
+    while (n > 1) {
+      const std::size_t half = n / 2;
+      base = base[half].first <= t ? base + half : base;
+      n -= half;
+    }
+    return static_cast<std::size_t>(base - s.data()) + (base->first <= t ? 1 : 0);
+  }
+  // The same, trying `hint` (an earlier answer on v) first and updating it.
+  std::size_t first_after(std::int32_t v, std::int32_t t, std::uint32_t& hint) const {
+    const auto& s = at_[static_cast<std::size_t>(v)];
+    const std::size_t k = std::min<std::size_t>(hint, s.size());
+    if ((k == 0 || s[k - 1].first <= t) && (k == s.size() || s[k].first > t)) return k;
+    const std::size_t found = first_after(v, t);
+    hint = static_cast<std::uint32_t>(found);
+    return found;
+  }
 
  private:
   template <class F>

@@ -41,6 +41,7 @@ void SpaceTimeSearch::clear_nodes() {
   if (stamp_.empty()) {
     stamp_.assign(static_cast<std::size_t>(moves_->size()), 0);
     head_.assign(stamp_.size(), -1);
+    hint_.assign(stamp_.size(), 0);
   }
   if (++search_ == 0) {  // wrapped: no stamp may match a past search
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -85,12 +86,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
                      static_cast<std::int32_t>(nodes_.size() - 1)});
     std::push_heap(open_.begin(), open_.end(), later);
   };
-  {
-    const Stays& s0 = occ.stays(start);
-    const auto k0 = std::upper_bound(s0.begin(), s0.end(), from,
-                                     [](std::int32_t t, const auto& x) { return t < x.first; });
-    push(start, static_cast<std::int32_t>(k0 - s0.begin()), from, -1);
-  }
+  push(start, static_cast<std::int32_t>(occ.first_after(start, from)), from, -1);
   while (!open_.empty() && expanded_ < limits.max_expansions) {
     std::pop_heap(open_.begin(), open_.end(), later);
     const Open top = open_.back();
@@ -116,10 +112,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
       if (dist[static_cast<std::size_t>(w)] == GoalDistances::kUnreachable) continue;
       const Stays& there = occ.stays(w);
       // Safe intervals of w that end at n.t + 1 or later, while the robot can still leave v.
-      auto k = static_cast<std::size_t>(
-          std::upper_bound(there.begin(), there.end(), n.t + 1,
-                           [](std::int32_t t, const auto& x) { return t < x.first; }) -
-          there.begin());
+      std::size_t k = occ.first_after(w, n.t + 1, hint_[static_cast<std::size_t>(w)]);
       // Later intervals need a longer wait on v; a few are enough in practice and keep busy
       // cells (hundreds of stays) from flooding the open list.
       for (std::size_t tried = 0; k <= there.size() && tried < kIntervalsPerMove; ++k, ++tried) {

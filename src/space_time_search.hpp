@@ -97,6 +97,9 @@ class SpaceTimeSearch {
   std::vector<std::int32_t> head_;
   std::vector<std::uint32_t> stamp_;
   std::uint32_t search_ = 0;
+  // Per cell, the interval a search last looked up there: the next lookup is mostly the same
+  // one (only a hint, so one left from an earlier search does no harm).
+  std::vector<std::uint32_t> hint_;
   std::size_t expanded_ = 0;
 };
 

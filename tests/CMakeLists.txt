@@ -4,6 +4,8 @@ file(GLOB TRACS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(tracs_tests ${TRACS_TEST_SOURCES})
 target_link_libraries(tracs_tests PRIVATE tracs::tracs GTest::gtest_main fmt::fmt tracs_warnings
                       $<$<TARGET_EXISTS:tracs_bench_harness>:tracs_bench_harness>)
+# A few tests reach into the library's own parts (src/), which are not installed.
+target_include_directories(tracs_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tracs_tests PRIVATE
   TRACS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   $<$<TARGET_EXISTS:tracs_cli>:TRACS_CLI="$<TARGET_FILE:tracs_cli>">)

@@ -1,0 +1,68 @@
+// The occupancy table of plan improvement (src/occupancy_table.hpp): who stands on a cell at a
+// step, and the branch-free lookup of a cell's stays that the safe-interval search runs on,
+// checked against a plain scan over random tables.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "occupancy_table.hpp"
+
+namespace tracs::improve_detail {
+namespace {
+
+// The index of the first stay on v beginning after step t, by a scan.
+std::size_t scan_first_after(const OccupancyTable& occ, std::int32_t v, std::int32_t t) {
+  const auto& s = occ.stays(v);
+  std::size_t k = 0;
+  while (k < s.size() && s[k].first <= t) ++k;
+  return k;
+}
+
+TEST(OccupancyTable, StaysAndOccupantsOfAPath) {
+  OccupancyTable occ(4);
+  occ.add(7, {0, 1, 1, 2});  // cell 1 at steps 1-2, then parked on 2 from step 3
+  EXPECT_EQ(occ.occupant(0, 0), 7);
+  EXPECT_EQ(occ.occupant(0, 1), -1);
+  EXPECT_EQ(occ.occupant(1, 2), 7);
+  EXPECT_EQ(occ.occupant(2, 2), -1);
+  EXPECT_EQ(occ.occupant(2, 1'000'000), 7);
+  EXPECT_EQ(occ.free_from(1), 3);
+  EXPECT_EQ(occ.free_from(2), kForever);
+  EXPECT_EQ(occ.free_from(3), 0);
+  EXPECT_EQ(occ.first_after(1, 0), 0u);
+  EXPECT_EQ(occ.first_after(1, 1), 1u);
+  EXPECT_FALSE(occ.fits({3, 1}));  // step 1 on cell 1 is taken
+  EXPECT_TRUE(occ.fits({3, 3, 3, 1}));
+  occ.remove(7, {0, 1, 1, 2});
+  EXPECT_EQ(occ.occupant(2, 5), -1);
+  EXPECT_TRUE(occ.stays(1).empty());
+}
+
+TEST(OccupancyTable, LookupsMatchAScanOnRandomTables) {
+  std::mt19937 rng(12345);
+  constexpr std::int32_t kCells = 6;
+  for (int round = 0; round < 40; ++round) {
+    OccupancyTable occ(kCells);
+    const int robots = static_cast<int>(rng() % 30);
+    for (int r = 0; r < robots; ++r) {
+      // Paths that wait and revisit cells; the table takes them as they are.
+      DensePath p(1 + rng() % 40);
+      for (auto& v : p) v = static_cast<std::int32_t>(rng() % kCells);
+      occ.add(r, p);
+    }
+    std::vector<std::uint32_t> hint(kCells, 0);
+    for (int q = 0; q < 400; ++q) {
+      const auto v = static_cast<std::int32_t>(rng() % kCells);
+      const auto t = static_cast<std::int32_t>(rng() % 50) - 2;
+      const std::size_t want = scan_first_after(occ, v, t);
+      ASSERT_EQ(occ.first_after(v, t), want) << "round " << round << " cell " << v << " step " << t;
+      ASSERT_EQ(occ.first_after(v, t, hint[static_cast<std::size_t>(v)]), want);
+      if (q % 7 == 0) hint[static_cast<std::size_t>(v)] = static_cast<std::uint32_t>(rng() % 100);  // stale
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tracs::improve_detail
