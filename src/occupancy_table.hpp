@@ -56,6 +56,10 @@ class OccupancyTable {
     const auto& s = at_[static_cast<std::size_t>(v)];
     const std::size_t k = std::min<std::size_t>(hint, s.size());
     if ((k == 0 || s[k - 1].first <= t) && (k == s.size() || s[k].first > t)) return k;
+    if (k < s.size() && s[k].first <= t && (k + 1 == s.size() || s[k + 1].first > t)) {
+      hint = static_cast<std::uint32_t>(k + 1);  // one stay further on
+      return k + 1;
+    }
     const std::size_t found = first_after(v, t);
     hint = static_cast<std::uint32_t>(found);
     return found;

@@ -68,11 +68,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   // every state that can still make it ties at f = ready; going near the goal to wait there
   // finds the way in far sooner than waiting anywhere (random-1, N = 1000, 3,000
   // neighbourhoods: 1.55-1.58x the lower bound against 1.66-1.73x by the later step alone).
-  const auto later = [](const Open& a, const Open& b) {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.h != b.h) return a.h > b.h;
-    return a.t < b.t;
-  };
+  const auto later = [](const Open& a, const Open& b) { return a.key != b.key ? a.key > b.key : a.t < b.t; };
   const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
     std::int32_t& at = node_at(v, k);
     if (at >= 0) {
@@ -82,8 +78,8 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     }
     at = static_cast<std::int32_t>(nodes_.size());
     nodes_.push_back({v, k, t, parent, false});
-    open_.push_back({f_of(v, t), static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), t,
-                     static_cast<std::int32_t>(nodes_.size() - 1)});
+    const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[static_cast<std::size_t>(v)];
+    open_.push_back({key, t, static_cast<std::int32_t>(nodes_.size() - 1)});
     std::push_heap(open_.begin(), open_.end(), later);
   };
   push(start, static_cast<std::int32_t>(occ.first_after(start, from)), from, -1);

@@ -78,7 +78,8 @@ class SpaceTimeSearch {
     bool dead;                            // another node reached it earlier
   };
   struct Open {
-    std::int32_t f, h, t, node;  // h: moves left to the goal
+    std::uint64_t key;  // f above, h (moves left to the goal) below: one comparison for both
+    std::int32_t t, node;
   };
   // The node that reached (v, interval) earliest so far, -1 when none: a reference into the
   // table, valid until the next call.
