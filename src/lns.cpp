@@ -266,12 +266,13 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     new_sum += static_cast<std::int64_t>(fresh_[done].size()) - 1;
   }
   const bool keep = done == group.size() && new_sum < old_sum;
-  for (std::size_t k = 0; k < done; ++k) occ_.remove(group[k], fresh_[k]);
-  for (std::size_t k = 0; k < group.size(); ++k) {
-    if (keep) paths_[group[k]] = std::move(fresh_[k]);
-    occ_.add(group[k], paths_[group[k]]);
+  if (keep) {  // the table holds the new paths already
+    for (std::size_t k = 0; k < group.size(); ++k) paths_[group[k]] = std::move(fresh_[k]);
+    return old_sum - new_sum;
   }
-  return keep ? old_sum - new_sum : 0;
+  for (std::size_t k = 0; k < done; ++k) occ_.remove(group[k], fresh_[k]);
+  for (std::int32_t r : group) occ_.add(r, paths_[r]);
+  return 0;
 }
 
 }  // namespace tracs::improve_detail
