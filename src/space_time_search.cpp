@@ -7,7 +7,6 @@ namespace tracs::improve_detail {
 namespace {
 
 using Stays = std::vector<OccupancyTable::Stay>;
-constexpr std::size_t kIntervalsPerMove = 4;
 
 // Safe interval k of a cell lies between its stays k - 1 and k.
 std::int32_t interval_begin(const Stays& s, std::size_t k) {
@@ -104,29 +103,43 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
       return true;
     }
     ++expanded_;
+    std::int32_t resume = kForever;  // the first step at which a later interval next door opens
     for (std::int32_t w : moves_->out(n.v)) {
       if (dist[static_cast<std::size_t>(w)] == GoalDistances::kUnreachable) continue;
       const Stays& there = occ.stays(w);
-      // Safe intervals of w that end at n.t + 1 or later, while the robot can still leave v.
-      std::size_t k = occ.first_after(w, n.t + 1, hint_[static_cast<std::size_t>(w)]);
-      // Later intervals need a longer wait on v; a few are enough in practice and keep busy
-      // cells (hundreds of stays) from flooding the open list.
-      for (std::size_t tried = 0; k <= there.size() && tried < kIntervalsPerMove; ++k, ++tried) {
-        const std::int32_t begin = interval_begin(there, k);
-        const std::int32_t arrive = std::max(n.t + 1, begin);
-        if (begin == kForever || arrive > leave_by + (leave_by == kForever ? 0 : 1)) break;
-        if (arrive > interval_end(there, k) || f_of(w, arrive) > limits.horizon) {
-          if (f_of(w, arrive) > limits.horizon) break;
-          continue;
-        }
-        // A swap: the robot whose stay on w ends as the robot gets there would come to v, and v
-        // is not free then only when the robot leaves at the end of its interval.
-        if (arrive == begin && k > 0 && leave_by != kForever && arrive == leave_by + 1 &&
-            there[k - 1].robot == here[static_cast<std::size_t>(n.interval)].robot) {
-          continue;
-        }
-        push(w, static_cast<std::int32_t>(k), arrive, top.node);
+      // The first safe interval of w the robot can still get into from v. The later ones need a
+      // longer wait on v: they come from the robot waiting on v (below), so that a busy cell's
+      // hundreds of intervals do not flood the open list and no way is lost. Trying only a few
+      // of them at once instead made the search miss long waits and run into its bound
+      // (207x457 preset, 4,976 robots: 369 of 5,953 searches, 72% of all states).
+      const std::size_t k = occ.first_after(w, n.t + 1, hint_[static_cast<std::size_t>(w)]);
+      const std::int32_t begin = interval_begin(there, k);
+      const std::int32_t arrive = std::max(n.t + 1, begin);
+      if (begin == kForever || arrive > leave_by + (leave_by == kForever ? 0 : 1) ||
+          f_of(w, arrive) > limits.horizon) {
+        continue;
       }
+      if (k < there.size()) {  // interval k + 1 opens later: leave v just before it
+        const std::int32_t next = interval_begin(there, k + 1);
+        if (next != kForever && next - 1 <= leave_by) resume = std::min(resume, next - 1);
+      }
+      if (arrive > interval_end(there, k)) continue;
+      // A swap: the robot whose stay on w ends as the robot gets there would come to v, and v
+      // is not free then only when the robot leaves at the end of its interval.
+      if (arrive == begin && k > 0 && leave_by != kForever && arrive == leave_by + 1 &&
+          there[k - 1].robot == here[static_cast<std::size_t>(n.interval)].robot) {
+        continue;
+      }
+      push(w, static_cast<std::int32_t>(k), arrive, top.node);
+    }
+    // The robot still on v at that step: a state of its own (not the interval's earliest, so not
+    // in node_at), expanded when its turn comes like any other.
+    if (resume != kForever && resume > n.t && f_of(n.v, resume) <= limits.horizon) {
+      nodes_.push_back({n.v, n.interval, resume, top.node, false});
+      const auto key =
+          static_cast<std::uint64_t>(f_of(n.v, resume)) << 32 | dist[static_cast<std::size_t>(n.v)];
+      open_.push_back({key, resume, static_cast<std::int32_t>(nodes_.size() - 1)});
+      std::push_heap(open_.begin(), open_.end(), later);
     }
   }
   return false;

@@ -3,7 +3,9 @@
 // Interval Path Planning for Dynamic Environments", ICRA 2011) along the routing graph's
 // allowed moves. A state is a cell and one of its safe intervals (the steps between two
 // robots' stays there), reached as early as possible; waiting is free within an interval, so
-// long waits cost one state instead of one per step. Vertex and swap conflicts are avoided,
+// long waits cost one state instead of one per step. A state leads to the first interval of
+// each next cell it can get into; the later ones come from the same state at a later step
+// (the robot waiting on), pushed as one more state. Vertex and swap conflicts are avoided,
 // and the path ends on the goal in its last interval, from which nobody else stands there
 // again, so the robot can stay (SPEC §1, `stay`).
 #pragma once
