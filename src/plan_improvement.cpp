@@ -26,13 +26,14 @@ constexpr double kTraceMs = 50;  // the anytime profile's spacing
 // scratch table again.
 constexpr std::size_t kDistanceBytes = std::size_t{256} << 20;
 
-// A first guess at the replanning's time, from where it was measured: 220-310 ms for 1,000
-// robots on 5,699 cells (warehouse-10-20-10-2-1), about 50 ns per robot and cell; 19.7 s for
-// 4,976 robots on the 49,755 cells of the 207x457 preset, 80 ns. It is skipped when the guess
-// is far past its share of the time: on 307x927 with 20,000 robots and --improve 5, setting up
-// its table alone took 1.3 s of the 5 (the search then made 153 neighbourhoods, 236 without).
+// A first guess at the replanning's time, from where it was measured (session 22): about
+// 145 ms for 1,000 robots on 5,699 cells (warehouse-10-20-10-2-1), 25 ns per robot and cell;
+// 4.8 s for 4,976 robots on the 49,755 cells of the 207x457 preset, 20 ns. It is skipped when
+// the guess is far past its share of the time: on 307x927 with 20,000 robots and --improve 5,
+// setting up its table alone took 1.3 s of the 5 (the search then made 153 neighbourhoods, 236
+// without).
 double replan_guess_ms(std::size_t robots, std::int32_t cells) {
-  return 5e-5 * static_cast<double>(robots) * static_cast<double>(cells);
+  return 2.5e-5 * static_cast<double>(robots) * static_cast<double>(cells);
 }
 
 double since(Clock::time_point t0) {
