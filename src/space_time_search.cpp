@@ -68,6 +68,14 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   // finds the way in far sooner than waiting anywhere (random-1, N = 1000, 3,000
   // neighbourhoods: 1.55-1.58x the lower bound against 1.66-1.73x by the later step alone).
   const auto later = [](const Open& a, const Open& b) { return a.key != b.key ? a.key > b.key : a.t < b.t; };
+  // A new node for (v, k) at step t, onto the open list.
+  const auto enqueue = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
+    nodes_.push_back({v, k, t, parent, false});
+    const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[static_cast<std::size_t>(v)];
+    open_.push_back({key, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+    std::push_heap(open_.begin(), open_.end(), later);
+  };
+  // (v, k) reached at step t, kept when no node reached it as early.
   const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
     std::int32_t& at = node_at(v, k);
     if (at >= 0) {
@@ -76,10 +84,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
       old.dead = true;  // reached earlier now
     }
     at = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back({v, k, t, parent, false});
-    const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[static_cast<std::size_t>(v)];
-    open_.push_back({key, t, static_cast<std::int32_t>(nodes_.size() - 1)});
-    std::push_heap(open_.begin(), open_.end(), later);
+    enqueue(v, k, t, parent);
   };
   push(start, static_cast<std::int32_t>(occ.first_after(start, from)), from, -1);
   while (!open_.empty() && expanded_ < limits.max_expansions) {
@@ -135,11 +140,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     // The robot still on v at that step: a state of its own (not the interval's earliest, so not
     // in node_at), expanded when its turn comes like any other.
     if (resume != kForever && resume > n.t && f_of(n.v, resume) <= limits.horizon) {
-      nodes_.push_back({n.v, n.interval, resume, top.node, false});
-      const auto key =
-          static_cast<std::uint64_t>(f_of(n.v, resume)) << 32 | dist[static_cast<std::size_t>(n.v)];
-      open_.push_back({key, resume, static_cast<std::int32_t>(nodes_.size() - 1)});
-      std::push_heap(open_.begin(), open_.end(), later);
+      enqueue(n.v, n.interval, resume, top.node);
     }
   }
   return false;

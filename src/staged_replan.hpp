@@ -13,9 +13,9 @@
 // that finds neither takes its path in the staged plan, and the robots in that path's way are
 // replanned around it, for a few rounds.
 //
-// warehouse-10-20-10-2-1, N = 1000, random-1..4 (scratch driver): the staged plans' 2.2x the
-// lower bound become 1.58-1.67x in about 0.5 s, where the neighbourhood search alone is at
-// about 1.8x; from there it reaches 1.5x after 1.1-1.5 s in all instead of about 2.4 s.
+// warehouse-10-20-10-2-1, N = 1000, random-1..5 (`tracs plan --improve 3`, session 22): the
+// staged plans' 2.19-2.29x the lower bound become 1.58-1.63x in 106-145 ms; from there the
+// neighbourhood search reaches 1.5x after 0.32-0.56 s in all, against 1.18-2.18 s without it.
 #pragma once
 
 #include <cstdint>

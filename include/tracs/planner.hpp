@@ -95,8 +95,8 @@ struct PlanOptions {
   // it keeps is valid. A staged plan is first replanned from its first half
   // (ImproveOptions::replan_first_half). Off by default: it is an anytime phase that trades
   // planning time for flowtime (warehouse-10-20-10-2-1, N = 1000, random-1: 2.22x the lower
-  // bound after about 26 ms; then 1.63x after about 0.3 s of improvement, 1.5x after about
-  // 1.05 s, 1.375x after 5 s; session 21).
+  // bound after about 26 ms; then 1.59x after about 0.14 s of improvement, 1.5x after about
+  // 0.56 s, 1.36x after 5 s; session 22).
   bool improve = false;
   ImproveOptions improvement;
   bool validate = true;  // run the independent validator on the result (not timed)
