@@ -102,7 +102,7 @@ RunResult run_planner(const Planner& planner, const BenchInstance& inst, Variant
     }
     r.planning_ms = info.planning_ms;
     r.graph_ms = info.graph_ms;
-    r.planner_contention_events = info.contention_events;
+    r.planner_contention_events = info.scheduler_holds;
   } else {
     const auto logs = s.out_dir / "logs";
     std::filesystem::create_directories(logs);

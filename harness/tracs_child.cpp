@@ -57,7 +57,7 @@ std::string tracs_child_main(const Grid& grid, const Instance& inst, Variant var
                            {"message", res.message},
                            {"planning_ms", res.metrics.planning_ms},
                            {"graph_ms", res.metrics.graph_ms},
-                           {"contention_events", res.metrics.contention_events}};
+                           {"scheduler_holds", res.metrics.scheduler.contention_events}};
   return report.dump();
 }
 
@@ -69,7 +69,7 @@ TracsChildReport parse_tracs_child_output(const std::string& json) {
     r.message = j.value("message", "");
     r.planning_ms = j.value("planning_ms", 0.0);
     r.graph_ms = j.value("graph_ms", 0.0);
-    r.contention_events = j.value("contention_events", std::int64_t{-1});
+    r.scheduler_holds = j.value("scheduler_holds", std::int64_t{-1});
   } catch (const nlohmann::json::exception& e) {
     r.status = "error";
     r.message = std::string("garbled report from the planner child: ") + e.what();

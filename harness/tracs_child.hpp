@@ -26,7 +26,7 @@ struct TracsChildReport {
   std::string message;  // its failure reason, if any
   double planning_ms = 0.0;
   double graph_ms = 0.0;
-  std::int64_t contention_events = -1;
+  std::int64_t scheduler_holds = -1;  // the scheduler's own count (metrics.scheduler.contention_events)
 };
 
 // Runs in the child. Writes the plan (text for stay, JSON for vanish) to plan_file when the

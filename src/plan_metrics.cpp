@@ -31,8 +31,15 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const
     if (i >= res.solution.paths.size()) continue;
     const auto& p = res.solution.paths[i];
     std::int64_t moves = 0;
-    for (std::size_t t = 1; t < p.size(); ++t) moves += p[t] != p[t - 1];
+    std::size_t last_move = 0;  // the step of the robot's last move
+    for (std::size_t t = 1; t < p.size(); ++t) {
+      if (p[t] == p[t - 1]) continue;
+      ++moves;
+      last_move = t;
+    }
     m.cell_visits += moves;
+    // Its waits before that move (the path has one cell per step).
+    m.contention_events += static_cast<std::int64_t>(last_move) - moves;
     if (!finished) continue;
     ++done;
     m.flowtime += res.finish[i];
@@ -41,7 +48,6 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const
     if (b >= 0 && d > 0) ratios[b].push_back(static_cast<double>(moves) / d);
   }
   m.success_rate = n == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(n);
-  m.contention_events = m.scheduler.contention_events;
   for (std::size_t b = 0; b < ratios.size(); ++b) {
     auto& v = ratios[b];
     std::sort(v.begin(), v.end());
@@ -161,11 +167,9 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"group_parks", p.group_parks},
                   {"release_tests", p.release_tests},
                   {"ms", p.ms}};
-  j["scheduler"] = {{"steps", m.scheduler.steps},
-                    {"yields", m.scheduler.yields},
-                    {"holds", m.scheduler.holds},
-                    {"detours", m.scheduler.detours},
-                    {"step_asides", m.scheduler.step_asides},
+  j["scheduler"] = {{"steps", m.scheduler.steps},     {"yields", m.scheduler.yields},
+                    {"holds", m.scheduler.holds},     {"contention_events", m.scheduler.contention_events},
+                    {"detours", m.scheduler.detours}, {"step_asides", m.scheduler.step_asides},
                     {"waivers", m.scheduler.waivers}};
   j["goal_avoidance"] = {{"late_crossings_before", m.goal_avoid.late_crossings_before},
                          {"late_crossings_after", m.goal_avoid.late_crossings_after},

@@ -20,6 +20,22 @@ void expect_valid(const BuiltGraph& bg, const Instance& inst, const PlanResult& 
   testutil::expect_valid_plan(bg.graph, inst, res.solution);
 }
 
+// SPEC 2's contention events read from a plan: steps a robot waits while a move is still ahead
+// of it (scanned from the end, so the final waits on the goal never count).
+std::int64_t waits_before_last_move(const Solution& s) {
+  std::int64_t n = 0;
+  for (const auto& p : s.paths) {
+    bool moves_later = false;
+    for (std::size_t t = p.size(); t-- > 1;) {
+      if (p[t] != p[t - 1])
+        moves_later = true;
+      else if (moves_later)
+        ++n;
+    }
+  }
+  return n;
+}
+
 TEST(Planner, SolvesBothVariantsWithConsistentMetrics) {
   const Grid grid = small_warehouse();
   const BuiltGraph bg = build_routing_graph(grid);
@@ -48,6 +64,11 @@ TEST(Planner, SolvesBothVariantsWithConsistentMetrics) {
     EXPECT_EQ(m.makespan, makespan);
     EXPECT_EQ(m.lower_bound, lb);
     EXPECT_EQ(m.cell_visits, visits);
+    EXPECT_EQ(m.contention_events, waits_before_last_move(res.solution));
+    // A plan the scheduler made alone: its own count of holds is the same number.
+    if (!m.finisher.used && !m.staging.used && !m.prioritized.used && !m.parking.used) {
+      EXPECT_EQ(m.contention_events, m.scheduler.contention_events) << to_string(v);
+    }
     EXPECT_GE(m.flowtime, m.lower_bound);
     std::size_t counted = 0;
     for (const auto& q : m.path_quality) {
@@ -63,6 +84,21 @@ TEST(Planner, SolvesBothVariantsWithConsistentMetrics) {
     EXPECT_EQ(j["flowtime"].get<std::int64_t>(), flow);
     EXPECT_TRUE(j["path_quality"].contains("100+"));
   }
+}
+
+// A staged plan comes from no single scheduler run, yet its robots wait, in their holding cells
+// above all: the metric counts those waits from the plan.
+TEST(Planner, ContentionEventsOfAStagedPlanAreReadFromThePlan) {
+  // warehouse-10-20-10-2-1, random-1, N = 1000: staging goes first.
+  const testutil::DenseFleet fleet = testutil::dense_fleet();
+  const auto& [inst, bg] = fleet.data;
+  const PlanResult& res = fleet.plain;
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid(bg, inst, res);
+  ASSERT_TRUE(res.metrics.staging.used);
+  ASSERT_EQ(res.metrics.staging.status, PlanStatus::kSolved);
+  EXPECT_GT(res.metrics.contention_events, 0);
+  EXPECT_EQ(res.metrics.contention_events, waits_before_last_move(res.solution));
 }
 
 TEST(Planner, DeterministicForAnyThreadCount) {

@@ -124,6 +124,10 @@ struct PlanMetrics {
   double scheduling_ms = 0;      // of planning_ms: the attempts (scheduler, staging, ...); the
                                  // reordering pass is in planning_ms, its time in reorder.ms
   std::int64_t cell_visits = 0;  // cells entered, over all robots
+  // (robot, step) pairs in which a robot that still has a move to make waits, read from the
+  // final plan: SPEC 2's robots held while they had a next move, counted the same way whichever
+  // stage made the plan (staging, a search, the improvement phase) and as `tracs bench` counts
+  // any planner's plan. The scheduler's own count of its holds is scheduler.contention_events.
   std::int64_t contention_events = 0;
   std::int64_t lower_bound = 0;   // sum of BFS distances start -> goal
   std::int64_t route_length = 0;  // sum of planned route moves before scheduling (staged
