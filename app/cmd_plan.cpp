@@ -233,6 +233,13 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  cmd->add_option("--staging-first-crossings", args->options.staging.first_crossings,
+                  "stay: staging also runs first, when the holding cells fit every robot, from this "
+                  "many other robots' goals expected on a robot's way (robots per free cell times the "
+                  "mean Manhattan distance from start to goal; 0: no such rule)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
   cmd->add_option("--hold-in-place", args->hold_in_place,
                   "stay: when the holding cells are too few, robots hold their own goal, a spare cell "
                   "or their start in staging where blocking it cuts no way the plan needs (then staging "

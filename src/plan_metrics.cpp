@@ -148,6 +148,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"route_length", st.route_length},
                   {"compressed", st.compressed},
                   {"took_over_from", st.took_over_from},
+                  {"goals_on_the_way", st.goals_on_the_way},
                   {"ms", st.ms}};
   const PrioritizedReport& pr = m.prioritized;
   j["prioritized"] = {{"used", pr.used},
@@ -200,6 +201,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging_period", o.staging.period},
           {"staging_search_unfinished", o.staging.search_unfinished},
           {"staging_first_density", o.staging.first_density},
+          {"staging_first_crossings", o.staging.first_crossings},
           {"staging_hold_in_place", o.staging.hold_in_place},
           {"staging_wide_period", o.staging.wide_period},
           {"staging_first_beyond_lattice_from", o.staging.first_beyond_lattice_from},

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -264,6 +265,22 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
   return sched;
 }
 
+// Other robots' goals a robot is expected to pass (StagingOptions::first_crossings): the robots
+// per free cell times the mean Manhattan distance between start and goal.
+double goals_on_the_way(const Grid& grid, const Instance& inst, double density) {
+  if (inst.size() == 0) return 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < inst.size(); ++i) {
+    const int w = grid.width();
+    sum +=
+        std::abs(inst.starts[i] % w - inst.goals[i] % w) + std::abs(inst.starts[i] / w - inst.goals[i] / w);
+  }
+  return density * sum / static_cast<double>(inst.size());
+}
+
+// A threshold of 0 is off.
+bool dense_enough(double threshold, double value) { return threshold > 0 && value >= threshold; }
+
 // The direct routes of a solve(), made when a scheduler run first needs them: the hybrid
 // router's, and for stay the same moved off goals parked before they pass.
 struct DirectRoutes {
@@ -315,8 +332,11 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   const auto lattice_fits = [&] {
     return staging_fits() && (holding_once().regular || (beyond_from > 0 && inst.size() >= beyond_from));
   };
+  res.metrics.staging.goals_on_the_way = stay ? goals_on_the_way(graph.grid(), inst, density) : 0;
   const bool stage_first =
-      options.staging.first_density > 0 && density >= options.staging.first_density && lattice_fits();
+      (dense_enough(options.staging.first_density, density) ||
+       dense_enough(options.staging.first_crossings, res.metrics.staging.goals_on_the_way)) &&
+      lattice_fits();
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);
   // The first scheduler run hands a heavily unfinished end to staging, the next attempt,

@@ -358,6 +358,25 @@ TEST(PlanCompression, KeepsARotationTogether) {
   for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(paths[i], (std::vector<Cell>{r[i], r[(i + 1) % n]}));
 }
 
+TEST(Planner, StagingGoesFirstWhereEachRobotMeetsManyGoalsOnItsWay) {
+  // warehouse-10-20-10-2-1, random-1, the density rule off: at N = 1000 a robot is expected to
+  // pass 14.1 other robots' goals (17.5% of the free cells times the robots' mean Manhattan
+  // distance of 80.3), at N = 400 5.8; StagingOptions::first_crossings is 8.5.
+  PlanOptions opt;
+  opt.time_limit_s = 300;
+  opt.staging.first_density = 0;
+  for (const std::size_t n : {std::size_t{1000}, std::size_t{400}}) {
+    const auto [inst, bg] =
+        testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", n);
+    const PlanResult res = solve(bg, inst, opt);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << n << ": " << res.message;
+    expect_valid_plan(bg.graph, inst, res.solution);
+    EXPECT_NEAR(res.metrics.staging.goals_on_the_way, n == 1000 ? 14.09 : 5.76, 0.01) << n;
+    const bool staged_first = res.metrics.staging.used && res.metrics.attempts == 1;
+    EXPECT_EQ(staged_first, n == 1000) << n;
+  }
+}
+
 TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   // warehouse-10-20-10-2-1 with 1000 robots (random-1): the scheduler and its finishing search
   // leave robots short of their goals; staging plans through the open areas' holding cells.
@@ -394,6 +413,7 @@ TEST(Planner, StagingSolvesDenseStayRunTheSchedulerLeaves) {
   // Scheduler first: it leaves more robots than its search takes on, so staging takes over at
   // once, and makes the same plan.
   opt.staging.first_density = 0;
+  opt.staging.first_crossings = 0;
   const PlanResult second = solve(bg, inst, opt);
   ASSERT_EQ(second.status, PlanStatus::kSolved) << second.message;
   EXPECT_EQ(second.metrics.attempts, 2);

@@ -43,6 +43,16 @@ struct StagingOptions {
   // way; on warehouse-10-20-10-2-1 at 8.8% staging is as good or better in 5 of 6 scens and 35-50 ms against
   // 170-1,055 ms; on the 81x125 preset at 9% as good in 2 of 3.
   double first_density = 0.085;
+  // Staging also runs first, when the holding cells fit every robot, where each robot is
+  // expected to meet at least this many other robots' goals on its way: the robots per free
+  // cell times the mean Manhattan distance from start to goal (0: no such rule). Those goals
+  // fill up while it drives, and on one-way aisles one cell wide a robot parked early walls
+  // in the robots behind it, so on big maps the scheduler run fails well below first_density
+  // and takes seconds to (generated presets, one or two seeds each, direct run / staged first):
+  // 207x457 solved at 3.2% (7.4 goals), not at 4.0% (9.3); 307x927 solved at 1.8% (7.7), not
+  // at 2.4% (10.5), and at 7.2% (31) the failed run took 21 of the 23.5 s; warehouse-20-40 at
+  // N = 1000 (7.3) and warehouse-10-20 at N = 400 (5.8) are solved by the scheduler.
+  double first_crossings = 8.5;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
   // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
   // cell cuts no way the halves need (a start: the first half, which it sits out;
@@ -72,6 +82,9 @@ struct StagingReport {
   // Robots the first scheduler run left when staging took over without its finishing search
   // (StagingOptions::search_unfinished); 0 when that search ran or the run finished.
   std::size_t took_over_from = 0;
+  // Other robots' goals a robot is expected to pass (StagingOptions::first_crossings), set
+  // when the planner weighed staging first.
+  double goals_on_the_way = 0;
   double ms = 0;
 };
 
