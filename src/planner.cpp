@@ -269,9 +269,9 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
 // per free cell times the mean Manhattan distance between start and goal.
 double goals_on_the_way(const Grid& grid, const Instance& inst, double density) {
   if (inst.size() == 0) return 0;
+  const int w = grid.width();
   double sum = 0;
   for (std::size_t i = 0; i < inst.size(); ++i) {
-    const int w = grid.width();
     sum +=
         std::abs(inst.starts[i] % w - inst.goals[i] % w) + std::abs(inst.starts[i] / w - inst.goals[i] / w);
   }
