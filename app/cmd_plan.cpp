@@ -240,6 +240,10 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();
+  cmd->add_option("--staging-first-crossings-from", args->options.staging.first_crossings_from,
+                  "stay: the fleet size from which --staging-first-crossings applies")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
   cmd->add_option("--hold-in-place", args->hold_in_place,
                   "stay: when the holding cells are too few, robots hold their own goal, a spare cell "
                   "or their start in staging where blocking it cuts no way the plan needs (then staging "

@@ -202,6 +202,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging_search_unfinished", o.staging.search_unfinished},
           {"staging_first_density", o.staging.first_density},
           {"staging_first_crossings", o.staging.first_crossings},
+          {"staging_first_crossings_from", o.staging.first_crossings_from},
           {"staging_hold_in_place", o.staging.hold_in_place},
           {"staging_wide_period", o.staging.wide_period},
           {"staging_first_beyond_lattice_from", o.staging.first_beyond_lattice_from},

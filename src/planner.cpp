@@ -335,7 +335,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   res.metrics.staging.goals_on_the_way = stay ? goals_on_the_way(graph.grid(), inst, density) : 0;
   const bool stage_first =
       (dense_enough(options.staging.first_density, density) ||
-       dense_enough(options.staging.first_crossings, res.metrics.staging.goals_on_the_way)) &&
+       (inst.size() >= options.staging.first_crossings_from &&
+        dense_enough(options.staging.first_crossings, res.metrics.staging.goals_on_the_way))) &&
       lattice_fits();
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);

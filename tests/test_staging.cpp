@@ -362,18 +362,24 @@ TEST(Planner, StagingGoesFirstWhereEachRobotMeetsManyGoalsOnItsWay) {
   // warehouse-10-20-10-2-1, random-1, the density rule off: at N = 1000 a robot is expected to
   // pass 14.1 other robots' goals (17.5% of the free cells times the robots' mean Manhattan
   // distance of 80.3), at N = 400 5.8; StagingOptions::first_crossings is 8.5.
+  // The rule holds from StagingOptions::first_crossings_from robots (2,000 by default: it does
+  // not apply here then), so that bound is lowered to 1,000 first.
   PlanOptions opt;
   opt.time_limit_s = 300;
   opt.staging.first_density = 0;
-  for (const std::size_t n : {std::size_t{1000}, std::size_t{400}}) {
-    const auto [inst, bg] =
-        testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", n);
-    const PlanResult res = solve(bg, inst, opt);
-    ASSERT_EQ(res.status, PlanStatus::kSolved) << n << ": " << res.message;
-    expect_valid_plan(bg.graph, inst, res.solution);
-    EXPECT_NEAR(res.metrics.staging.goals_on_the_way, n == 1000 ? 14.09 : 5.76, 0.01) << n;
-    const bool staged_first = res.metrics.staging.used && res.metrics.attempts == 1;
-    EXPECT_EQ(staged_first, n == 1000) << n;
+  for (const std::size_t from : {std::size_t{1000}, std::size_t{2000}}) {
+    opt.staging.first_crossings_from = from;
+    for (const std::size_t n : {std::size_t{1000}, std::size_t{400}}) {
+      if (from == 2000 && n == 400) continue;
+      const auto [inst, bg] =
+          testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", n);
+      const PlanResult res = solve(bg, inst, opt);
+      ASSERT_EQ(res.status, PlanStatus::kSolved) << n << ": " << res.message;
+      expect_valid_plan(bg.graph, inst, res.solution);
+      EXPECT_NEAR(res.metrics.staging.goals_on_the_way, n == 1000 ? 14.09 : 5.76, 0.01) << n;
+      const bool staged_first = res.metrics.staging.used && res.metrics.attempts == 1;
+      EXPECT_EQ(staged_first, n == 1000 && from == 1000) << n << " from " << from;
+    }
   }
 }
 

@@ -53,6 +53,10 @@ struct StagingOptions {
   // at 2.4% (10.5), and at 7.2% (31) the failed run took 21 of the 23.5 s; warehouse-20-40 at
   // N = 1000 (7.3) and warehouse-10-20 at N = 400 (5.8) are solved by the scheduler.
   double first_crossings = 8.5;
+  // ... in fleets of at least this many robots. In smaller ones the scheduler run is quick
+  // and solves more: warehouse-20-40 at N = 1200-1700 (8.8-12.4 goals, random seeds 1-2), 5 of
+  // 6 runs in 0.10-0.27 s with plans of 1.28-1.51x the lower bound, against 1.76-1.84x staged.
+  std::size_t first_crossings_from = 2000;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
   // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
   // cell cuts no way the halves need (a start: the first half, which it sits out;
