@@ -1,16 +1,9 @@
 #include "tracs/graph_route_cache.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <functional>
 
 namespace tracs {
-
-namespace {
-
-int manhattan(Point a, Point b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
-
-}  // namespace
 
 JunctionArcs::JunctionArcs(const RoutingGraph& graph) {
   const std::vector<Cell>& js = graph.junctions();

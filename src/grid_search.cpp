@@ -1,7 +1,6 @@
 #include "tracs/grid_search.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace tracs {
 
@@ -36,10 +35,7 @@ std::int32_t GridDistance::operator()(Cell a, Cell b) {
     stamp_ = 1;
   }
   const Point pb = grid.point(b);
-  auto h = [&](Cell c) {
-    const Point p = grid.point(c);
-    return std::abs(p.x - pb.x) + std::abs(p.y - pb.y);
-  };
+  auto h = [&](Cell c) { return manhattan(grid.point(c), pb); };
   // Lowest f first; on ties the larger g (the search runs straight at the goal instead of
   // filling the whole rectangle of equally short paths). Lazy deletion of stale entries.
   auto later = [](const Entry& x, const Entry& y) { return x.f != y.f ? x.f > y.f : x.g < y.g; };

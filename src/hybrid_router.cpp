@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -24,12 +23,6 @@ struct HybridRouter::Workspace {
 namespace {
 
 constexpr int kInf = std::numeric_limits<int>::max();
-
-int manhattan(const Grid& grid, Cell a, Cell b) {
-  const Point pa = grid.point(a);
-  const Point pb = grid.point(b);
-  return std::abs(pa.x - pb.x) + std::abs(pa.y - pb.y);
-}
 
 void append_edge(const RoutingGraph& g, std::int32_t id, std::vector<Cell>& out) {
   const RoutingEdge& e = g.edges()[id];
@@ -119,7 +112,7 @@ std::vector<Cell> HybridRouter::route_with(Workspace& ws, Cell start, Cell goal,
     for (std::size_t i = 0; i < ins.size(); ++i) {
       for (std::size_t j = 0; j < outs.size(); ++j) {
         pairs.push_back(
-            {ins[i].dist + manhattan(grid, ins[i].junction, outs[j].junction) + outs[j].dist, i, j});
+            {ins[i].dist + grid.manhattan(ins[i].junction, outs[j].junction) + outs[j].dist, i, j});
       }
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {

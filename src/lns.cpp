@@ -2,7 +2,6 @@
 #include "lns.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <optional>
 
 namespace tracs::improve_detail {
@@ -35,8 +34,7 @@ bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst
     std::optional<DensePath> p = dense_path(grid_, moves_, paths[i]);
     if (!p || p->back() != moves_.id(inst.goals[i])) return false;
     paths_[i] = std::move(*p);
-    const Point s = grid_.point(inst.starts[i]), g = grid_.point(inst.goals[i]);
-    lb_[i] = std::abs(s.x - g.x) + std::abs(s.y - g.y);
+    lb_[i] = grid_.manhattan(inst.starts[i], inst.goals[i]);
   }
   for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
   return true;

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -269,12 +268,8 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
 // per free cell times the mean Manhattan distance between start and goal.
 double goals_on_the_way(const Grid& grid, const Instance& inst, double density) {
   if (inst.size() == 0) return 0;
-  const int w = grid.width();
   double sum = 0;
-  for (std::size_t i = 0; i < inst.size(); ++i) {
-    sum +=
-        std::abs(inst.starts[i] % w - inst.goals[i] % w) + std::abs(inst.starts[i] / w - inst.goals[i] / w);
-  }
+  for (std::size_t i = 0; i < inst.size(); ++i) sum += grid.manhattan(inst.starts[i], inst.goals[i]);
   return density * sum / static_cast<double>(inst.size());
 }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct Point {
   int y = 0;
   friend constexpr bool operator==(Point, Point) = default;
 };
+
+// Moves between two points on the 4-connected grid with no walls: a lower bound on any path.
+inline int manhattan(Point a, Point b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
 
 // Move bits as used in every allowed-moves mask (SPEC, `tracs graph --json`).
 enum Move : std::uint8_t { kEast = 1, kWest = 2, kSouth = 4, kNorth = 8 };
@@ -55,6 +59,7 @@ class Grid {
   const std::vector<std::uint8_t>& free_mask() const { return free_; }
   Cell cell(Point p) const { return p.y * width_ + p.x; }
   Point point(Cell c) const { return {c % width_, c / width_}; }
+  int manhattan(Cell a, Cell b) const { return tracs::manhattan(point(a), point(b)); }
 
   // The free neighbour of cell c (of this grid) in direction m, or kNoCell. Inline and
   // division-free: every search calls it in its inner loop.
