@@ -36,6 +36,7 @@ struct PlanArgs {
   std::string hold_in_place = "on";
   std::string prioritized = "on";
   std::string improve_replan = "on";
+  std::string tail = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -85,6 +86,7 @@ int run_plan(PlanArgs& args) {
   if (args.hold_in_place == "first") args.options.staging.first_beyond_lattice_from = 1;
   args.options.prioritize = args.prioritized == "on";
   args.options.improvement.replan_first_half = args.improve_replan == "on";
+  args.options.tail.enabled = args.tail == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -96,7 +98,7 @@ int run_plan(PlanArgs& args) {
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
       "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
-      "prioritized={} parking={} improve={}\n",
+      "prioritized={} parking={} improve={} tail={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
@@ -112,7 +114,9 @@ int run_plan(PlanArgs& args) {
                         m.improve.accepted, m.improve.iterations,
                         m.improve.replan.kept ? fmt::format(":replanned_{}", m.improve.replan.flowtime)
                                               : std::string())
-          : std::string("unused"));
+          : std::string("unused"),
+      m.tail.used ? fmt::format("{}->{}", m.tail.makespan_before, m.tail.makespan_after)
+                  : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
   SolutionMeta meta;
   meta.map_file = std::filesystem::path(args.map).filename().string();
@@ -140,6 +144,71 @@ int run_plan(PlanArgs& args) {
                       [&](std::ostream& out) { write_solution_json(out, grid, inst, res.solution, meta); });
   }
   return solved ? kExitOk : kExitFailed;
+}
+
+// The options that turn the improvement phase on.
+struct ImproveFlags {
+  CLI::Option* time;
+  CLI::Option* iterations;
+};
+
+// What runs on a solved plan: the reordering, the improvement phase and the tail shortening.
+ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
+  cmd.add_flag("--reorder", args.options.reorder,
+               "stay: replay the plan once more at the end, letting a robot that is ready pass a "
+               "cell ahead of one that has yet to come; kept when the flowtime drops (about -5% "
+               "on staged plans, for more planning time)");
+  cmd.add_option("--reorder-budget", args.options.reordering.check_budget,
+                 "nodes one acyclicity check of --reorder may visit before the switch is given up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
+      ->capture_default_str();
+  cmd.add_option("--reorder-retry", args.options.reordering.retry_steps,
+                 "steps after which a robot whose switch --reorder refused tries again")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
+  auto* time = cmd.add_option("--improve", args.options.improvement.time_s,
+                              "stay: then improve the plan by large neighbourhood search for SEC seconds "
+                              "(anytime, within --time-limit; every kept plan is valid)")
+                   ->check(finite_number())
+                   ->check(CLI::Range(1e-6, 1e9));
+  auto* iterations =
+      cmd.add_option("--improve-iterations", args.options.improvement.iterations,
+                     "stay: improve for at most this many neighbourhoods (alone: no time bound "
+                     "but --time-limit, and the same plan for a seed)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
+  cmd.add_option("--improve-neighborhood", args.options.improvement.neighborhood,
+                 "robots replanned together in one step of --improve")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+      ->capture_default_str();
+  cmd.add_option("--improve-seed", args.options.improvement.seed, "seed of --improve's random choices")
+      ->check(unsigned_integer())
+      ->capture_default_str();
+  cmd.add_option(
+         "--improve-threads", args.options.improvement.threads,
+         "searchers of --improve replanning at once, in rounds (the same plan for a seed and a count)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
+      ->capture_default_str();
+  cmd.add_option(
+         "--improve-replan", args.improve_replan,
+         "stay: when the plan is staged, --improve first replans every robot from the staged plan's "
+         "first half (starts -> holding cells), deepest goals first, and keeps that plan when shorter")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--tail", args.tail,
+                 "stay: at the end, replan the robots that finish last while that ends the plan earlier, "
+                 "when the last finishes more than --tail-ratio times after 99% of the robots")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--tail-ratio", args.options.tail.ratio,
+                 "--tail runs when the makespan is more than this times the 99th percentile of the finish "
+                 "steps (0: always)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--tail-searches", args.options.tail.max_searches, "searches --tail may run in all")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
+      ->capture_default_str();
+  return {time, iterations};
 }
 
 }  // namespace
@@ -255,51 +324,12 @@ void add_plan_command(CLI::App& app, Runner& run) {
                   "instead of every 3 is tried too (0: not)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  cmd->add_flag("--reorder", args->options.reorder,
-                "stay: replay the plan once more at the end, letting a robot that is ready pass a "
-                "cell ahead of one that has yet to come; kept when the flowtime drops (about -5% "
-                "on staged plans, for more planning time)");
-  cmd->add_option("--reorder-budget", args->options.reordering.check_budget,
-                  "nodes one acyclicity check of --reorder may visit before the switch is given up")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
-      ->capture_default_str();
-  cmd->add_option("--reorder-retry", args->options.reordering.retry_steps,
-                  "steps after which a robot whose switch --reorder refused tries again")
-      ->check(CLI::Range(1, 1 << 20))
-      ->capture_default_str();
-  auto* improve = cmd->add_option("--improve", args->options.improvement.time_s,
-                                  "stay: then improve the plan by large neighbourhood search for SEC seconds "
-                                  "(anytime, within --time-limit; every kept plan is valid)")
-                      ->check(finite_number())
-                      ->check(CLI::Range(1e-6, 1e9));
-  auto* improve_it =
-      cmd->add_option("--improve-iterations", args->options.improvement.iterations,
-                      "stay: improve for at most this many neighbourhoods (alone: no time bound "
-                      "but --time-limit, and the same plan for a seed)")
-          ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
-  cmd->add_option("--improve-neighborhood", args->options.improvement.neighborhood,
-                  "robots replanned together in one step of --improve")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
-      ->capture_default_str();
-  cmd->add_option("--improve-seed", args->options.improvement.seed, "seed of --improve's random choices")
-      ->check(unsigned_integer())
-      ->capture_default_str();
-  cmd->add_option(
-         "--improve-threads", args->options.improvement.threads,
-         "searchers of --improve replanning at once, in rounds (the same plan for a seed and a count)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{64}))
-      ->capture_default_str();
-  cmd->add_option(
-         "--improve-replan", args->improve_replan,
-         "stay: when the plan is staged, --improve first replans every robot from the staged plan's "
-         "first half (starts -> holding cells), deepest goals first, and keeps that plan when shorter")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
+  const ImproveFlags improve = add_after_plan_options(*cmd, *args);
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");
-  cmd->callback([args, &run, improve, improve_it] {
-    args->options.improve = improve->count() > 0 || improve_it->count() > 0;
-    if (improve->count() == 0) args->options.improvement.time_s = 0;  // iterations alone
+  cmd->callback([args, &run, improve] {
+    args->options.improve = improve.time->count() > 0 || improve.iterations->count() > 0;
+    if (improve.time->count() == 0) args->options.improvement.time_s = 0;  // iterations alone
     run = [args] { return run_plan(*args); };
   });
 }

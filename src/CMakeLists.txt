@@ -55,6 +55,7 @@ add_library(tracs
   staged_replan.cpp
   staging.cpp
   switchable_order.cpp
+  tail_shortening.cpp
   solution_io.cpp
   solution_json_io.cpp
   solution_text_io.cpp

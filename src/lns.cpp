@@ -140,8 +140,7 @@ bool Lns::add(std::vector<std::int32_t>& group, std::int32_t r) const {
   return true;
 }
 
-// The most delayed robot not tried lately, the robots that cross its goal last, then those
-// standing on its shortest route when it would pass.
+// The most delayed robot not tried lately, and the robots around it (group_around).
 std::vector<std::int32_t> Lns::delayed_group() {
   std::int32_t a = -1;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(paths_.size()); ++i) {
@@ -153,6 +152,10 @@ std::vector<std::int32_t> Lns::delayed_group() {
     return {};
   }
   tabu_[a] = 1;
+  return group_around(a);
+}
+
+std::vector<std::int32_t> Lns::group_around(std::int32_t a) {
   const auto dist = distances(a);
   std::vector<std::int32_t> group{a};
   const DensePath& pa = paths_[a];

@@ -62,12 +62,15 @@ class Lns {
   // left out) and lowers the flowtime; otherwise leaves everything as it was.
   bool try_commit(std::span<const std::int32_t> group, std::span<const DensePath> fresh);
   const DensePath& path(std::int32_t r) const { return paths_[static_cast<std::size_t>(r)]; }
+  std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
+  // Robot a, the robots that cross its goal last, then those standing on one of its shortest
+  // routes when it would pass there (ties at random), up to the neighbourhood size.
+  std::vector<std::int32_t> group_around(std::int32_t a);
 
  private:
   static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
   static constexpr double kMinWeight = 0.01;
 
-  std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
   // Robot r's distances to its goal, its lower bound made exact on the way.
   std::span<const std::uint32_t> distances(std::int32_t r);
   Rule pick_rule();

@@ -64,6 +64,22 @@ void fill_metrics(const Grid& grid, const Instance& inst, PlanResult& res, const
   }
 }
 
+namespace {
+
+nlohmann::json tail_json(const TailReport& t) {
+  return {{"used", t.used},
+          {"searches", t.searches},
+          {"shortened", t.shortened},
+          {"makespan_before", t.makespan_before},
+          {"makespan_after", t.makespan_after},
+          {"flowtime_before", t.flowtime_before},
+          {"flowtime_after", t.flowtime_after},
+          {"cut_short", t.cut_short},
+          {"ms", t.ms}};
+}
+
+}  // namespace
+
 nlohmann::json metrics_to_json(const PlanMetrics& m) {
   nlohmann::json j;
   j["success_rate"] = m.success_rate;
@@ -137,6 +153,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                     {"ms", im.replan.ms}}},
                   {"ms", im.ms},
                   {"trace", im.trace}};
+  j["tail"] = tail_json(m.tail);
   const StagingReport& st = m.staging;
   j["staging"] = {{"used", st.used},
                   {"status", std::string(to_string(st.status))},
@@ -221,6 +238,13 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"improve_seed", o.improvement.seed},
           {"improve_threads", o.improvement.threads},
           {"improve_replan", o.improvement.replan_first_half},
+          {"tail", o.tail.enabled},
+          {"tail_ratio", o.tail.ratio},
+          {"tail_max_searches", o.tail.max_searches},
+          {"tail_group_tries", o.tail.group_tries},
+          {"tail_neighborhood", o.tail.neighborhood},
+          {"tail_max_expansions", o.tail.max_expansions},
+          {"tail_seed", o.tail.seed},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
           {"parking_stall_steps", o.parking.stall_steps},

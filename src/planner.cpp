@@ -411,6 +411,39 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   return best;
 }
 
+// The passes on a solved `stay` plan, in order: the reordering, the tail shortening and the
+// improvement phase, each when its option is on.
+void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                      const Termination& stop, Clock::time_point clock_start,
+                      const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
+  if (options.reorder) {
+    const Clock::time_point r0 = Clock::now();
+    res.metrics.reorder = reorder_plan(res.solution.paths, options.reordering, &stop);
+    res.metrics.reorder.used = true;
+    if (res.metrics.reorder.improved) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    res.metrics.reorder.ms = ms_since(r0);
+  }
+  // The passes on a solved plan stop at nine tenths of the time limit: the metrics and the
+  // self-check after them keep polling the deadline, and a plan that is solved must not end as
+  // time_limit there.
+  const Termination polish_stop(options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s,
+                                stop.max_steps(), clock_start);
+  if (options.tail.enabled) {  // first: the improvement phase starts from its plan
+    res.metrics.tail = shorten_tail(graph, inst, res.solution.paths, options.tail, &polish_stop);
+    if (res.metrics.tail.used && res.metrics.tail.flowtime_after < res.metrics.tail.flowtime_before) {
+      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    }
+  }
+  if (options.improve) {
+    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &polish_stop,
+                                       first_half.empty() ? nullptr : &first_half);
+    res.metrics.improve.used = true;
+    if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
+      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    }
+  }
+}
+
 }  // namespace
 
 PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options) {
@@ -479,24 +512,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.finish = std::move(best.finish);
   res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
-  if (options.reorder && options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
-    const Clock::time_point r0 = Clock::now();
-    res.metrics.reorder = reorder_plan(res.solution.paths, options.reordering, &stop);
-    res.metrics.reorder.used = true;
-    if (res.metrics.reorder.improved) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
-    res.metrics.reorder.ms = ms_since(r0);
-  }
-  if (options.improve && options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
-    // It stops at nine tenths of the time limit: the metrics and the self-check after it keep
-    // polling the deadline, and a plan that is solved must not end as time_limit there.
-    const Termination improve_stop(
-        options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s, max_steps, clock_start);
-    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &improve_stop,
-                                       first_half.empty() ? nullptr : &first_half);
-    res.metrics.improve.used = true;
-    if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
-      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
-    }
+  if (options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
+    polish_stay_plan(graph, inst, options, stop, clock_start, first_half, res);
   }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;

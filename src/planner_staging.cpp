@@ -28,9 +28,10 @@ PlanResult plan_half(const RoutingGraph& graph, const std::vector<Cell>& from,
   // cost a quarter of the staging time (10-20, random-1..4 at N = 1000, a scratch build: 124-167 ms without,
   // 154-203 with, flowtime 190,921-198,002 against 197,713-206,158).
   half.avoid_goals = false;
-  half.validate = false;  // the joined plan is validated as a whole
-  half.reorder = false;   // the joined plan is, at the end of the outer solve()
-  half.improve = false;   // likewise
+  half.validate = false;      // the joined plan is validated as a whole
+  half.reorder = false;       // the joined plan is, at the end of the outer solve()
+  half.improve = false;       // likewise
+  half.tail.enabled = false;  // likewise
   half.distance_metrics = false;
   half.clock_start = clock_start;
   return solve(graph, Instance{from, holding}, half);

@@ -46,6 +46,35 @@ TEST(CliPlan, ReorderIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(v.code, 0) << v.output;
 }
 
+TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
+  test::TempDir dir("plan-tail");
+  const std::string js = dir.path("p.json");
+  // Ratio 0: the pass runs whatever the plan's end looks like.
+  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen +
+                               " -N 200 --tail-ratio 0 --tail-searches 16 --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["params"]["tail"].get<bool>());
+  EXPECT_EQ(j["params"]["tail_ratio"].get<double>(), 0.0);
+  EXPECT_EQ(j["params"]["tail_max_searches"].get<int>(), 16);
+  const auto& t = j["metrics"]["tail"];
+  EXPECT_TRUE(t["used"].get<bool>());
+  EXPECT_LE(t["searches"].get<int>(), 16);
+  EXPECT_EQ(j["metrics"]["makespan"].get<long long>(), t["makespan_after"].get<long long>());
+  EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), t["flowtime_after"].get<long long>());
+  const std::string summary = "tail=" + std::to_string(t["makespan_before"].get<long long>()) + "->" +
+                              std::to_string(t["makespan_after"].get<long long>());
+  EXPECT_NE(r.output.find(summary), std::string::npos) << r.output;
+  const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 200 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
+  const auto off =
+      test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 200 --tail off --tail-ratio 0");
+  ASSERT_EQ(off.code, 0) << off.output;
+  EXPECT_NE(off.output.find("tail=unused"), std::string::npos) << off.output;
+  EXPECT_NE(test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 20 --tail-ratio -1").code, 0);
+}
+
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-improve");
   const std::string js = dir.path("p.json");

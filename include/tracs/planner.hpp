@@ -23,6 +23,7 @@
 #include "tracs/prioritized_planning.hpp"
 #include "tracs/solution.hpp"
 #include "tracs/staging.hpp"
+#include "tracs/tail_shortening.hpp"
 
 namespace tracs {
 
@@ -99,6 +100,12 @@ struct PlanOptions {
   // 0.56 s, 1.36x after 5 s; session 22).
   bool improve = false;
   ImproveOptions improvement;
+  // stay: after the reordering and before the improvement phase, the robots that finish last
+  // replanned while that ends the plan earlier, when its end is uneven (tail_shortening.hpp;
+  // tail.enabled, tail.ratio). On by default: on warehouse-20-40-10-2-1 at N = 1000 the
+  // scheduler and its search leave a few robots finishing long after the rest (random-1:
+  // makespan 1,109, then 433).
+  TailOptions tail;
   bool validate = true;  // run the independent validator on the result (not timed)
   // The lower bound and path quality of the metrics: a grid search per robot. Off: lower_bound
   // -1 and distances_complete false (staging's halves, whose bounds nobody reads).
@@ -142,6 +149,7 @@ struct PlanMetrics {
   FinishReport last_search;       // the search from the starts after every attempt (from_step 0)
   ReorderReport reorder;          // the reordering pass at the end (PlanOptions::reorder)
   ImproveReport improve;          // the improvement phase after it (PlanOptions::improve)
+  TailReport tail;                // the tail shortening (PlanOptions::tail)
   int attempts = 0;               // attempts made (stay retries with other settings)
   bool validated = false;         // the validator ran and found the plan valid
   // The deadline passed while the BFS distances were computed: lower_bound is -1 and the path

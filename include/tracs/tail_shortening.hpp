@@ -1,0 +1,61 @@
+// Tail shortening: the robots that finish last in a solved `stay` plan, replanned by
+// safe-interval search among everyone else's fixed paths (our addition, not in the TRACS paper).
+//
+// A plan's makespan is often set by a few robots: the last ones the finishing search
+// (lacam.hpp) moved, which wander, or robots the scheduler held behind a parked one. Each
+// round takes the robot that finishes last and searches for it alone for a path that ends
+// earlier; when there is none, it replans that robot together with the robots around it (those
+// crossing its goal last and those on its shortest route; the neighbourhoods of
+// plan_improvement.hpp) and keeps the new paths when their sum is lower and the robot ends
+// earlier. The pass ends when the last robot cannot be moved earlier that way, or at its
+// bounds. Every plan it keeps is valid; moves follow the routing graph's allowed moves.
+//
+// warehouse-20-40-10-2-1 at N = 1000, random-1 (the scheduler and its search made the plan):
+// makespan 1,109 -> 433 and flowtime 207,757 -> 202,178, in about 20-35 ms.
+//
+// Deterministic: bounded by searches, never by time (the deadline only cuts it short).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tracs/instance.hpp"
+#include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
+
+namespace tracs {
+
+struct TailOptions {
+  bool enabled = true;
+  // The pass runs only when the makespan is more than `ratio` times the 99th percentile of the
+  // robots' finish steps (0: always). Staged plans end evenly (warehouse-10-20-10-2-1, N = 1000:
+  // 249 against 242), and loading a large one costs more than the pass gains (207x457 preset,
+  // 9,951 robots: 228 ms to load, 2% off the flowtime).
+  double ratio = 1.1;
+  std::size_t max_searches = 256;  // searches in all (a neighbourhood's counts once)
+  std::size_t group_tries = 4;     // neighbourhoods tried for a robot that cannot go alone
+  std::size_t neighborhood = 8;    // robots in one of them
+  // States one search may expand before it gives up (0: the larger of 20,000 and four per
+  // cell of the routing graph, the bound of the replanning in plan_improvement.hpp).
+  std::size_t max_expansions = 0;
+  std::uint64_t seed = 0;  // the neighbourhoods' random tie-breaks and replanning orders
+};
+
+struct TailReport {
+  bool used = false;  // the plan's end was uneven enough (TailOptions::ratio) and the pass ran
+  std::size_t searches = 0, shortened = 0;  // rounds run, and those that moved the last robot earlier
+  std::int64_t makespan_before = 0, makespan_after = 0;
+  std::int64_t flowtime_before = 0, flowtime_after = 0;
+  bool cut_short = false;  // the deadline of `stop` ended it
+  double ms = 0;
+};
+
+// paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Shortens it in
+// place (each path then ends at the robot's finish step) and returns the report; `stop` (may be
+// null) bounds the time and the steps.
+TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
+                        std::vector<std::vector<Cell>>& paths, const TailOptions& options = {},
+                        const Termination* stop = nullptr);
+
+}  // namespace tracs

@@ -1,0 +1,108 @@
+// Tail shortening (tail_shortening.hpp).
+#include "tracs/tail_shortening.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "lns.hpp"
+
+namespace tracs {
+namespace {
+
+using improve_detail::Lns;
+
+// The distance tables of the few robots replanned (one per round at most).
+constexpr std::size_t kDistanceBytes = std::size_t{64} << 20;
+
+std::int32_t finish_step(const std::vector<Cell>& path) {
+  auto t = static_cast<std::int32_t>(path.size()) - 1;
+  while (t > 0 && path[static_cast<std::size_t>(t) - 1] == path[static_cast<std::size_t>(t)]) --t;
+  return std::max(t, 0);
+}
+
+// True when the last robot finishes more than `ratio` times later than 99% of them.
+bool uneven_end(const std::vector<std::vector<Cell>>& paths, double ratio, TailReport& report) {
+  std::vector<std::int32_t> finish(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    finish[i] = finish_step(paths[i]);
+    report.flowtime_before += finish[i];
+  }
+  report.makespan_before = *std::max_element(finish.begin(), finish.end());
+  const auto at = std::min(finish.size() - 1, finish.size() * 99 / 100);
+  std::nth_element(finish.begin(), finish.begin() + static_cast<std::ptrdiff_t>(at), finish.end());
+  return ratio <= 0 || static_cast<double>(report.makespan_before) > ratio * finish[at];
+}
+
+std::int32_t last_robot(const Lns& lns, std::size_t n) {
+  std::int32_t last = 0;
+  for (std::int32_t r = 1; r < static_cast<std::int32_t>(n); ++r) {
+    if (lns.finish(r) > lns.finish(last)) last = r;
+  }
+  return last;
+}
+
+// Robot r moved earlier alone or with the robots around it; false when no try did.
+bool move_earlier(Lns& lns, std::int32_t r, const TailOptions& options, TailReport& report) {
+  std::vector<std::int32_t> group{r};
+  ++report.searches;
+  if (lns.replan(group, nullptr, true) > 0) return true;
+  for (std::size_t k = 0; k < options.group_tries && report.searches < options.max_searches; ++k) {
+    group = lns.group_around(r);
+    ++report.searches;
+    const std::int32_t before = lns.finish(r);
+    // Kept when the sum drops, even if r does not end earlier (then it is tried again).
+    if (lns.replan(group, nullptr, false) > 0 && lns.finish(r) < before) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
+                        std::vector<std::vector<Cell>>& paths, const TailOptions& options,
+                        const Termination* stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TailReport report;
+  const auto done = [&] {
+    report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return report;
+  };
+  if (!options.enabled || paths.empty() || paths.size() != inst.size()) return done();
+  const bool uneven = uneven_end(paths, options.ratio, report);
+  report.makespan_after = report.makespan_before;
+  report.flowtime_after = report.flowtime_before;
+  if (!uneven) return done();
+  report.used = true;
+  const MoveTable moves(graph);
+  ImproveOptions lns_options;  // Lns keeps a reference: it lives as long as the searcher
+  lns_options.neighborhood = std::max<std::size_t>(options.neighborhood, 1);
+  lns_options.max_expansions =
+      options.max_expansions > 0 ? options.max_expansions
+                                 : std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
+  Lns lns(graph.grid(), moves, inst, lns_options, improve_detail::search_horizon(stop), options.seed,
+          kDistanceBytes);
+  if (!lns.load(paths, inst, stop)) {
+    report.cut_short = stop != nullptr && stop->time_up();
+    return done();
+  }
+  std::vector<std::uint8_t> stuck(inst.size(), 0);
+  while (report.searches < options.max_searches) {
+    if (stop != nullptr && stop->time_up()) {
+      report.cut_short = true;
+      break;
+    }
+    const std::int32_t r = last_robot(lns, inst.size());
+    if (stuck[static_cast<std::size_t>(r)]) break;
+    if (move_earlier(lns, r, options, report)) {
+      ++report.shortened;
+    } else {
+      stuck[static_cast<std::size_t>(r)] = 1;
+    }
+  }
+  if (lns.flowtime() != report.flowtime_before) paths = lns.paths();
+  report.flowtime_after = lns.flowtime();
+  report.makespan_after = lns.finish(last_robot(lns, inst.size()));
+  return done();
+}
+
+}  // namespace tracs

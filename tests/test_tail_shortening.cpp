@@ -1,0 +1,137 @@
+// Tail shortening (tail_shortening.hpp): exact small plans, the trigger, the deadline, and the
+// planner's pass on a fleet whose scheduler run and search leave a long tail. Every plan goes
+// through the validator and check_plan.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "planner_test_util.hpp"
+#include "scheduler_test_util.hpp"
+#include "tracs/planner.hpp"
+#include "tracs/tail_shortening.hpp"
+
+namespace tracs {
+namespace {
+
+using testutil::at;
+using testutil::instance_of;
+using testutil::open_graph;
+
+void expect_valid(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
+  testutil::expect_valid_plan(g, instance_of(paths), testutil::stay_solution(paths));
+}
+
+TailOptions always() {
+  TailOptions o;
+  o.ratio = 0;
+  return o;
+}
+
+TEST(TailShortening, MovesTheLastRobotEarlierAlone) {
+  // Robot 0 waits six steps for nothing; robot 1 is done after two moves.
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto b = [&](int x) { return at(grid, x, 1); };
+  std::vector<std::vector<Cell>> paths = {{a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(1), a(2), a(3), a(4)},
+                                          {b(4), b(3), b(2)}};
+  expect_valid(g, paths);
+  const TailReport r = shorten_tail(g, instance_of(paths), paths, always());
+  EXPECT_TRUE(r.used);
+  EXPECT_EQ(r.makespan_before, 10);
+  EXPECT_EQ(r.makespan_after, 4);
+  EXPECT_EQ(r.flowtime_before, 12);
+  EXPECT_EQ(r.flowtime_after, 6);
+  EXPECT_EQ(r.shortened, 1U);
+  EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
+  expect_valid(g, paths);
+}
+
+TEST(TailShortening, MovesTheRobotInTheWayToo) {
+  // A corridor with a pocket under its middle. Robot 1 stands in the corridor for eight steps
+  // before it drops into the pocket, its goal, and robot 0 waits behind it. Alone, robot 0
+  // cannot end earlier; with robot 1 going first it can: 4 + 1 instead of 11 + 9.
+  const Grid grid = testutil::grid_from({".....", "@@.@@"});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const Cell pocket = at(grid, 2, 1);
+  std::vector<std::vector<Cell>> paths = {
+      {a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(1), a(2), a(3), a(4)},
+      {a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), pocket}};
+  expect_valid(g, paths);
+  const TailReport r = shorten_tail(g, instance_of(paths), paths, always());
+  EXPECT_EQ(r.makespan_before, 11);
+  EXPECT_EQ(r.makespan_after, 4);
+  EXPECT_EQ(r.flowtime_after, 5);
+  EXPECT_EQ(r.shortened, 1U);
+  EXPECT_GT(r.searches, 1U);  // the search alone failed first
+  EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
+  EXPECT_EQ(paths[1], (std::vector<Cell>{a(2), pocket}));
+  expect_valid(g, paths);
+}
+
+TEST(TailShortening, LeavesAnEvenEndAlone) {
+  // Both robots wait needlessly, but neither ends more than 1.1 times after the other: by the
+  // default ratio the pass does not run and the plan stays as it is.
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto b = [&](int x) { return at(grid, x, 1); };
+  const std::vector<std::vector<Cell>> given = {{a(0), a(0), a(0), a(1), a(2)},
+                                                {b(0), b(0), b(0), b(1), b(2)}};
+  std::vector<std::vector<Cell>> paths = given;
+  const TailReport r = shorten_tail(g, instance_of(paths), paths);
+  EXPECT_FALSE(r.used);
+  EXPECT_EQ(r.makespan_before, 4);
+  EXPECT_EQ(r.makespan_after, 4);
+  EXPECT_EQ(paths, given);
+  TailOptions off = always();
+  off.enabled = false;
+  EXPECT_FALSE(shorten_tail(g, instance_of(paths), paths, off).used);
+  EXPECT_EQ(paths, given);
+}
+
+TEST(TailShortening, APassedDeadlineLeavesThePlanValid) {
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const std::vector<std::vector<Cell>> given = {{a(0), a(0), a(0), a(0), a(1), a(2)}};
+  std::vector<std::vector<Cell>> paths = given;
+  const Termination passed(0.001, 0, std::chrono::steady_clock::now() - std::chrono::seconds(1));
+  const TailReport r = shorten_tail(g, instance_of(paths), paths, always(), &passed);
+  EXPECT_TRUE(r.cut_short);
+  EXPECT_EQ(paths, given);
+  expect_valid(g, paths);
+}
+
+// warehouse-20-40-10-2-1, random-1, N = 1000: the scheduler leaves two robots to its search,
+// which finishes them long after the rest.
+TEST(TailShortening, ThePlannerCutsTheTailOfASearchedPlan) {
+  const auto data =
+      testutil::data_instance("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-1.scen", 1000);
+  PlanOptions off;
+  off.tail.enabled = false;
+  const PlanResult before = solve(data.bg, data.inst, off);
+  ASSERT_EQ(before.status, PlanStatus::kSolved) << before.message;
+  ASSERT_TRUE(before.metrics.finisher.used);
+  const PlanResult res = solve(data.bg, data.inst, PlanOptions{});
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const TailReport& t = res.metrics.tail;
+  EXPECT_TRUE(t.used);
+  EXPECT_EQ(t.makespan_before, before.metrics.makespan);
+  EXPECT_EQ(t.flowtime_before, before.metrics.flowtime);
+  EXPECT_LT(2 * t.makespan_after, t.makespan_before);  // more than halved
+  EXPECT_LT(t.flowtime_after, t.flowtime_before);
+  EXPECT_EQ(res.metrics.makespan, t.makespan_after);
+  EXPECT_EQ(res.metrics.flowtime, t.flowtime_after);
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(data.bg.graph, data.inst, res.solution);
+  // The same plan again: the pass is bounded by searches, not by time.
+  const PlanResult again = solve(data.bg, data.inst, PlanOptions{});
+  EXPECT_EQ(again.solution.paths, res.solution.paths);
+}
+
+}  // namespace
+}  // namespace tracs
