@@ -208,6 +208,12 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
   cmd.add_option("--tail-searches", args.options.tail.max_searches, "searches --tail may run in all")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30))
       ->capture_default_str();
+  cmd.add_option(
+         "--tail-states", args.options.tail.max_expansions,
+         "states one search of --tail may expand before it gives up (0: the larger of 20,000 and four "
+         "per cell)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
   return {time, iterations};
 }
 

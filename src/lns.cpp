@@ -36,7 +36,7 @@ bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst
     paths_[i] = std::move(*p);
     lb_[i] = grid_.manhattan(inst.starts[i], inst.goals[i]);
   }
-  for (std::size_t i = 0; i < n; ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
+  occ_.assign(paths_);
   return true;
 }
 

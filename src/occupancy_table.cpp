@@ -25,6 +25,27 @@ void OccupancyTable::add(std::int32_t robot, const DensePath& path) {
   });
 }
 
+void OccupancyTable::assign(const std::vector<DensePath>& paths) {
+  std::vector<std::uint32_t> count(at_.size(), 0);
+  for (const DensePath& p : paths) {
+    for_each_stay(p,
+                  [&](std::int32_t v, std::int32_t, std::int32_t) { ++count[static_cast<std::size_t>(v)]; });
+  }
+  for (std::size_t v = 0; v < at_.size(); ++v) {
+    at_[v].clear();
+    at_[v].reserve(count[v]);
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    for_each_stay(paths[i], [&](std::int32_t v, std::int32_t first, std::int32_t last) {
+      at_[static_cast<std::size_t>(v)].push_back(Stay{first, last, static_cast<std::int32_t>(i)});
+    });
+  }
+  // Stable: stays that begin on the same step keep robot order, as add() leaves them.
+  for (auto& s : at_) {
+    std::stable_sort(s.begin(), s.end(), [](const Stay& a, const Stay& b) { return a.first < b.first; });
+  }
+}
+
 void OccupancyTable::remove(std::int32_t robot, const DensePath& path) {
   for_each_stay(path, [&](std::int32_t v, std::int32_t first, std::int32_t) {
     auto& s = at_[static_cast<std::size_t>(v)];

@@ -19,6 +19,9 @@ class OccupancyTable {
   explicit OccupancyTable(std::int32_t cells) : at_(static_cast<std::size_t>(cells)) {}
 
   void add(std::int32_t robot, const DensePath& path);
+  // Every robot's path at once (robot i: paths[i]) in place of what the table held: the same
+  // table as adding them one by one, without shifting each cell's stays on every insert.
+  void assign(const std::vector<DensePath>& paths);
   void remove(std::int32_t robot, const DensePath& path);
   // The robot on cell v at step t, -1 when it is free.
   std::int32_t occupant(std::int32_t v, std::int32_t t) const;

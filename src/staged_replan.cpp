@@ -55,7 +55,7 @@ class Replanner {
     // keeping a table per robot (23 MB on warehouse-10-20-10-2-1 at N = 1000) saved no time
     // there (median replanning 272 ms against 268 ms, 7 runs each).
     dist_.set_memory_bound(1);
-    for (std::size_t i = 0; i < paths_.size(); ++i) occ_.add(static_cast<std::int32_t>(i), paths_[i]);
+    occ_.assign(paths_);
   }
 
   // The robots, deepest goal first (ties in robot order).

@@ -1,6 +1,6 @@
 // The occupancy table of plan improvement (src/occupancy_table.hpp): who stands on a cell at a
 // step, and the branch-free lookup of a cell's stays that the safe-interval search runs on,
-// checked against a plain scan over random tables.
+// checked against a plain scan over random tables, and the table built at once.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -60,6 +60,32 @@ TEST(OccupancyTable, LookupsMatchAScanOnRandomTables) {
       ASSERT_EQ(occ.first_after(v, t), want) << "round " << round << " cell " << v << " step " << t;
       ASSERT_EQ(occ.first_after(v, t, hint[static_cast<std::size_t>(v)]), want);
       if (q % 7 == 0) hint[static_cast<std::size_t>(v)] = static_cast<std::uint32_t>(rng() % 100);  // stale
+    }
+  }
+}
+
+TEST(OccupancyTable, AssignBuildsTheTableThatAddsDo) {
+  std::mt19937 rng(777);
+  constexpr std::int32_t kCells = 5;
+  for (int round = 0; round < 30; ++round) {
+    std::vector<DensePath> paths(rng() % 20);
+    for (auto& p : paths) {
+      p.resize(1 + rng() % 30);
+      for (auto& v : p) v = static_cast<std::int32_t>(rng() % kCells);
+    }
+    OccupancyTable one_by_one(kCells), at_once(kCells);
+    for (std::size_t i = 0; i < paths.size(); ++i) one_by_one.add(static_cast<std::int32_t>(i), paths[i]);
+    at_once.add(99, {0, 1, 2});  // replaced by assign()
+    at_once.assign(paths);
+    for (std::int32_t v = 0; v < kCells; ++v) {
+      const auto& a = one_by_one.stays(v);
+      const auto& b = at_once.stays(v);
+      ASSERT_EQ(a.size(), b.size()) << "round " << round << " cell " << v;
+      for (std::size_t k = 0; k < a.size(); ++k) {  // the same stays in the same order
+        EXPECT_EQ(a[k].first, b[k].first);
+        EXPECT_EQ(a[k].last, b[k].last);
+        EXPECT_EQ(a[k].robot, b[k].robot);
+      }
     }
   }
 }
