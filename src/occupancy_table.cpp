@@ -40,9 +40,13 @@ void OccupancyTable::assign(const std::vector<DensePath>& paths) {
       at_[static_cast<std::size_t>(v)].push_back(Stay{first, last, static_cast<std::int32_t>(i)});
     });
   }
-  // Stable: stays that begin on the same step keep robot order, as add() leaves them.
+  // Stays that begin on the same step in robot order, as add() leaves them (they were pushed
+  // in robot order, and one robot begins at most one stay on a cell at a step).
+  const auto before = [](const Stay& a, const Stay& b) {
+    return a.first != b.first ? a.first < b.first : a.robot < b.robot;
+  };
   for (auto& s : at_) {
-    std::stable_sort(s.begin(), s.end(), [](const Stay& a, const Stay& b) { return a.first < b.first; });
+    if (!std::is_sorted(s.begin(), s.end(), before)) std::sort(s.begin(), s.end(), before);
   }
 }
 

@@ -30,7 +30,8 @@ bool uneven_end(const std::vector<std::vector<Cell>>& paths, double ratio, TailR
   report.makespan_before = *std::max_element(finish.begin(), finish.end());
   const auto at = std::min(finish.size() - 1, finish.size() * 99 / 100);
   std::nth_element(finish.begin(), finish.begin() + static_cast<std::ptrdiff_t>(at), finish.end());
-  return ratio <= 0 || static_cast<double>(report.makespan_before) > ratio * finish[at];
+  report.finish_p99 = finish[at];
+  return ratio <= 0 || static_cast<double>(report.makespan_before) > ratio * static_cast<double>(finish[at]);
 }
 
 std::int32_t last_robot(const Lns& lns, std::size_t n) {
