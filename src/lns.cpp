@@ -225,7 +225,8 @@ std::vector<std::int32_t> Lns::random_group() {
 
 // A robot whose search fails keeps its old path when that still fits among the new ones, so
 // one hard robot does not waste the rest.
-std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only) {
+std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only,
+                         bool shuffle) {
   std::int64_t old_sum = 0, lb_left = 0;
   last_expanded_ = 0;
   for (std::int32_t r : group) {
@@ -234,7 +235,7 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     lb_left += lb_[r];
     occ_.remove(r, paths_[r]);
   }
-  rng_.shuffle(group);
+  if (shuffle) rng_.shuffle(group);
   if (old != nullptr) {
     old->clear();
     for (std::int32_t r : group) old->push_back(paths_[r]);

@@ -50,10 +50,11 @@ class Lns {
   // The parts of iterate(), for rounds of several searchers. choose() skips robots marked in
   // `taken` (may be null) and marks the ones it takes.
   std::vector<std::int32_t> choose(Choice& choice, std::vector<std::uint8_t>* taken);
-  // Replans the group in a random order; keeps the new paths when their sum is lower and
-  // returns the gain (0 when the old paths stay). Kept or not, `old` (may be null) gets the
-  // group's old paths.
-  std::int64_t replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only);
+  // Replans the group in a random order (in the order given when `shuffle` is false); keeps the
+  // new paths when their sum is lower and returns the gain (0 when the old paths stay). Kept or
+  // not, `old` (may be null) gets the group's old paths.
+  std::int64_t replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only,
+                      bool shuffle = true);
   std::size_t last_expanded() const { return last_expanded_; }  // by the last replan()
   void learn(const Choice& choice, std::int64_t gain, std::size_t group_size, std::size_t expanded);
   // Gives robot r `path` in place of its own.

@@ -51,8 +51,9 @@ bool move_earlier(Lns& lns, std::int32_t r, const TailOptions& options, TailRepo
     group = lns.group_around(r);
     ++report.searches;
     const std::int32_t before = lns.finish(r);
-    // Kept when the sum drops, even if r does not end earlier (then it is tried again).
-    if (lns.replan(group, nullptr, false) > 0 && lns.finish(r) < before) return true;
+    // First with r planned first, the others around it; then in random orders. Kept when the
+    // sum drops, even if r does not end earlier (then it is tried again).
+    if (lns.replan(group, nullptr, false, k > 0) > 0 && lns.finish(r) < before) return true;
   }
   return false;
 }
