@@ -195,13 +195,12 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd.add_option("--tail", args.tail,
-                 "stay: at the end, replan the robots that finish last while that ends the plan earlier, "
-                 "when the last finishes more than --tail-ratio times after 99% of the robots")
+                 "stay: replan the robots that finish last while that ends the plan earlier, when the last "
+                 "finishes more than --tail-ratio times later than the median robot")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd.add_option("--tail-ratio", args.options.tail.ratio,
-                 "--tail runs when the makespan is more than this times the 99th percentile of the finish "
-                 "steps (0: always)")
+                 "--tail runs when the makespan is more than this times the median finish step (0: always)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9))
       ->capture_default_str();

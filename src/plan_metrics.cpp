@@ -72,7 +72,7 @@ nlohmann::json tail_json(const TailReport& t) {
           {"shortened", t.shortened},
           {"makespan_before", t.makespan_before},
           {"makespan_after", t.makespan_after},
-          {"finish_p99", t.finish_p99},
+          {"finish_median", t.finish_median},
           {"flowtime_before", t.flowtime_before},
           {"flowtime_after", t.flowtime_after},
           {"cut_short", t.cut_short},

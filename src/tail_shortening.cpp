@@ -20,7 +20,7 @@ std::int32_t finish_step(const std::vector<Cell>& path) {
   return std::max(t, 0);
 }
 
-// True when the last robot finishes more than `ratio` times later than 99% of them.
+// True when the last robot finishes more than `ratio` times later than the median robot.
 bool uneven_end(const std::vector<std::vector<Cell>>& paths, double ratio, TailReport& report) {
   std::vector<std::int32_t> finish(paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -28,10 +28,10 @@ bool uneven_end(const std::vector<std::vector<Cell>>& paths, double ratio, TailR
     report.flowtime_before += finish[i];
   }
   report.makespan_before = *std::max_element(finish.begin(), finish.end());
-  const auto at = std::min(finish.size() - 1, finish.size() * 99 / 100);
-  std::nth_element(finish.begin(), finish.begin() + static_cast<std::ptrdiff_t>(at), finish.end());
-  report.finish_p99 = finish[at];
-  return ratio <= 0 || static_cast<double>(report.makespan_before) > ratio * static_cast<double>(finish[at]);
+  const auto mid = finish.begin() + static_cast<std::ptrdiff_t>(finish.size() / 2);
+  std::nth_element(finish.begin(), mid, finish.end());
+  report.finish_median = *mid;
+  return ratio <= 0 || static_cast<double>(report.makespan_before) > ratio * static_cast<double>(*mid);
 }
 
 std::int32_t last_robot(const Lns& lns, std::size_t n) {

@@ -32,7 +32,9 @@ TEST(CliPlan, StayWritesTextAndJsonThatValidate) {
 TEST(CliPlan, ReorderIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-reorder");
   const std::string js = dir.path("p.json");
-  const auto r = test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 400 --reorder --json " + js);
+  // Without the tail pass after it, the reordered plan is the plan.
+  const auto r =
+      test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 400 --reorder --tail off --json " + js);
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(js);
   const nlohmann::json j = nlohmann::json::parse(in);

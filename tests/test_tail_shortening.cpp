@@ -73,7 +73,7 @@ TEST(TailShortening, MovesTheRobotInTheWayToo) {
 }
 
 TEST(TailShortening, LeavesAnEvenEndAlone) {
-  // Both robots wait needlessly, but neither ends more than 1.2 times after the other: by the
+  // Both robots wait needlessly, but neither ends more than twice as late as the median: by the
   // default ratio the pass does not run and the plan stays as it is.
   const Grid grid = testutil::grid_from({".....", "....."});
   const RoutingGraph g = open_graph(grid);

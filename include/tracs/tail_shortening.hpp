@@ -28,13 +28,14 @@ namespace tracs {
 
 struct TailOptions {
   bool enabled = true;
-  // The pass runs only when the makespan is more than `ratio` times the 99th percentile of the
-  // robots' finish steps (0: always). Where the scheduler and its search leave a tail it is
-  // 1.23-2.35 on warehouse-20-40-10-2-1 at N = 1000 (random-1, 2, 6, 8) and 1.83-4.6 on the
-  // 207x457 preset at 1,600 robots (seeds 1, 2). Staged plans end more evenly, and the pass
-  // gains little there for its cost: 1.03 on warehouse-10-20-10-2-1 at N = 1000; 1.12 on
-  // 307x927 at 3,500 and 5,000 robots, where it took 56-77 ms and 0.05-0.1% off the flowtime.
-  double ratio = 1.2;
+  // The pass runs only when the makespan is more than `ratio` times the median of the robots'
+  // finish steps (0: always). Where the scheduler and its search leave robots finishing late
+  // it is 2.7-5.8 on warehouse-20-40-10-2-1 at N = 1000 (random-1, 6, 24), 4.1-11.9 on the
+  // 207x457 preset at 1,000 and 1,600 robots and 4.5-9.3 on the 81x125 preset at 200 and 400.
+  // Staged plans end evenly, and the pass gains little there for its cost: 1.25-1.39 on
+  // warehouse-10-20-10-2-1 at N = 500 and 1000, 1.56-1.83 on the big presets (on 307x927 at
+  // 3,500 and 5,000 robots it took 56-77 ms for 0.05-0.1% of flowtime and no step of makespan).
+  double ratio = 2.0;
   std::size_t max_searches = 256;  // searches in all (a neighbourhood's counts once)
   std::size_t group_tries = 4;     // neighbourhoods tried for a robot that cannot go alone
   std::size_t neighborhood = 8;    // robots in one of them
@@ -48,7 +49,7 @@ struct TailReport {
   bool used = false;  // the plan's end was uneven enough (TailOptions::ratio) and the pass ran
   std::size_t searches = 0, shortened = 0;  // rounds run, and those that moved the last robot earlier
   std::int64_t makespan_before = 0, makespan_after = 0;
-  std::int64_t finish_p99 = 0;  // the 99th percentile of the finish steps given (the trigger's yardstick)
+  std::int64_t finish_median = 0;  // of the finish steps given: the trigger's yardstick
   std::int64_t flowtime_before = 0, flowtime_after = 0;
   bool cut_short = false;  // the deadline of `stop` ended it
   double ms = 0;
