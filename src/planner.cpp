@@ -411,8 +411,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   return best;
 }
 
-// The passes on a solved `stay` plan, in order: the reordering, the tail shortening and the
-// improvement phase, each when its option is on.
+// The passes on a solved `stay` plan, in order: the reordering, the improvement phase and the
+// tail shortening, each when its option is on.
 void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                       const Termination& stop, Clock::time_point clock_start,
                       const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
@@ -428,17 +428,19 @@ void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const Pla
   // time_limit there.
   const Termination polish_stop(options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s,
                                 stop.max_steps(), clock_start);
-  if (options.tail.enabled) {  // first: the improvement phase starts from its plan
-    res.metrics.tail = shorten_tail(graph, inst, res.solution.paths, options.tail, &polish_stop);
-    if (res.metrics.tail.used && res.metrics.tail.flowtime_after < res.metrics.tail.flowtime_before) {
-      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
-    }
-  }
   if (options.improve) {
     res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &polish_stop,
                                        first_half.empty() ? nullptr : &first_half);
     res.metrics.improve.used = true;
     if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
+      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    }
+  }
+  // Last, so that it only shortens what the improvement phase leaves (which is the same as
+  // without it): that phase's random path would lead elsewhere from another start.
+  if (options.tail.enabled) {
+    res.metrics.tail = shorten_tail(graph, inst, res.solution.paths, options.tail, &polish_stop);
+    if (res.metrics.tail.used && res.metrics.tail.flowtime_after < res.metrics.tail.flowtime_before) {
       read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
     }
   }

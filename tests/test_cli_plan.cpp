@@ -80,9 +80,9 @@ TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-improve");
   const std::string js = dir.path("p.json");
-  const auto r =
-      test::run_cli("plan --map " + kMap + " --scen " + kScen +
-                    " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --json " + js);
+  const auto r = test::run_cli(
+      "plan --map " + kMap + " --scen " + kScen +
+      " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --tail off --json " + js);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("_of_40_kept"), std::string::npos) << r.output;
   std::ifstream in(js);

@@ -100,7 +100,7 @@ struct PlanOptions {
   // 0.56 s, 1.36x after 5 s; session 22).
   bool improve = false;
   ImproveOptions improvement;
-  // stay: after the reordering and before the improvement phase, the robots that finish last
+  // stay: after the reordering and the improvement phase, the robots that finish last
   // replanned while that ends the plan earlier, when its end is uneven (tail_shortening.hpp;
   // tail.enabled, tail.ratio). On by default: on warehouse-20-40-10-2-1 at N = 1000 the
   // scheduler and its search leave a few robots finishing long after the rest (random-1:
