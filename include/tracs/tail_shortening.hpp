@@ -6,12 +6,13 @@
 // round takes the robot that finishes last and searches for it alone for a path that ends
 // earlier; when there is none, it replans that robot together with the robots around it (those
 // crossing its goal last and those on its shortest route; the neighbourhoods of
-// plan_improvement.hpp) and keeps the new paths when their sum is lower and the robot ends
-// earlier. The pass ends when the last robot cannot be moved earlier that way, or at its
-// bounds. Every plan it keeps is valid; moves follow the routing graph's allowed moves.
+// plan_improvement.hpp), first with that robot planned first, then in random orders, and keeps
+// the new paths when their sum is lower and the robot ends earlier. The pass ends when the last
+// robot cannot be moved earlier that way, or at its bounds. Every plan it keeps is valid; moves
+// follow the routing graph's allowed moves.
 //
 // warehouse-20-40-10-2-1 at N = 1000, random-1 (the scheduler and its search made the plan):
-// makespan 1,109 -> 433 and flowtime 207,757 -> 202,178, in about 20-35 ms.
+// makespan 1,109 -> 433 and flowtime 207,757 -> 202,113 in 34 searches, 18-38 ms.
 //
 // Deterministic: bounded by searches, never by time (the deadline only cuts it short).
 #pragma once
