@@ -11,7 +11,8 @@ namespace {
 
 using improve_detail::Lns;
 
-// The distance tables of the few robots replanned (one per round at most).
+// The distance tables of the robots replanned (up to a neighbourhood's per round); past the
+// bound each search fills one scratch table again.
 constexpr std::size_t kDistanceBytes = std::size_t{64} << 20;
 
 std::int32_t finish_step(const std::vector<Cell>& path) {

@@ -57,8 +57,8 @@ struct TailReport {
 };
 
 // paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Shortens it in
-// place (each path then ends at the robot's finish step) and returns the report; `stop` (may be
-// null) bounds the time and the steps.
+// place (when it changes the plan, each path then ends at the robot's finish step) and returns
+// the report; `stop` (may be null) bounds the time and the steps.
 TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
                         std::vector<std::vector<Cell>>& paths, const TailOptions& options = {},
                         const Termination* stop = nullptr);
