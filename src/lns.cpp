@@ -134,8 +134,8 @@ std::vector<std::int32_t> Lns::neighbourhood(Rule rule) {
   return random_group();
 }
 
-bool Lns::add(std::vector<std::int32_t>& group, std::int32_t r) const {
-  if (group.size() >= options_.neighborhood) return false;
+bool Lns::add(std::vector<std::int32_t>& group, std::int32_t r, std::size_t cap) const {
+  if (group.size() >= (cap > 0 ? cap : options_.neighborhood)) return false;
   if (!taken(r) && std::find(group.begin(), group.end(), r) == group.end()) group.push_back(r);
   return true;
 }
@@ -155,7 +155,8 @@ std::vector<std::int32_t> Lns::delayed_group() {
   return group_around(a);
 }
 
-std::vector<std::int32_t> Lns::group_around(std::int32_t a) {
+std::vector<std::int32_t> Lns::group_around(std::int32_t a, std::size_t size) {
+  const std::size_t cap = size > 0 ? size : options_.neighborhood;
   const auto dist = distances(a);
   std::vector<std::int32_t> group{a};
   const DensePath& pa = paths_[a];
@@ -165,13 +166,13 @@ std::vector<std::int32_t> Lns::group_around(std::int32_t a) {
   }
   std::sort(crossing.begin(), crossing.end(), [](const auto& x, const auto& y) { return x.last > y.last; });
   for (const auto& s : crossing) {
-    if (group.size() * 2 > options_.neighborhood) break;
-    add(group, s.robot);
+    if (group.size() * 2 > cap) break;
+    add(group, s.robot, cap);
   }
   std::int32_t v = pa.front();
-  for (std::int32_t t = 0; group.size() < options_.neighborhood; ++t) {
+  for (std::int32_t t = 0; group.size() < cap; ++t) {
     const std::int32_t o = occ_.occupant(v, t);
-    if (o >= 0 && o != a) add(group, o);
+    if (o >= 0 && o != a) add(group, o, cap);
     if (dist[static_cast<std::size_t>(v)] == 0) break;
     std::int32_t next = -1, ties = 0;
     for (std::int32_t w : moves_.out(v)) {  // a shortest next cell, ties at random
@@ -180,7 +181,7 @@ std::vector<std::int32_t> Lns::group_around(std::int32_t a) {
     }
     v = next;
   }
-  for (const auto& s : crossing) add(group, s.robot);
+  for (const auto& s : crossing) add(group, s.robot, cap);
   return group;
 }
 

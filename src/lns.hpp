@@ -65,8 +65,9 @@ class Lns {
   const DensePath& path(std::int32_t r) const { return paths_[static_cast<std::size_t>(r)]; }
   std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
   // Robot a, the robots that cross its goal last, then those standing on one of its shortest
-  // routes when it would pass there (ties at random), up to the neighbourhood size.
-  std::vector<std::int32_t> group_around(std::int32_t a);
+  // routes when it would pass there (ties at random), up to `size` robots (0: the
+  // neighbourhood size of the options).
+  std::vector<std::int32_t> group_around(std::int32_t a, std::size_t size = 0);
 
  private:
   static constexpr double kReaction = 0.01;  // MAPF-LNS's reaction factor
@@ -76,9 +77,9 @@ class Lns {
   std::span<const std::uint32_t> distances(std::int32_t r);
   Rule pick_rule();
   std::vector<std::int32_t> neighbourhood(Rule rule);
-  // Adds r to the group unless it is there, taken this round, or the group is full; false
-  // when it is full.
-  bool add(std::vector<std::int32_t>& group, std::int32_t r) const;
+  // Adds r to the group unless it is there, taken this round, or the group is full (`cap`
+  // robots; 0: the neighbourhood size); false when it is full.
+  bool add(std::vector<std::int32_t>& group, std::int32_t r, std::size_t cap = 0) const;
   bool taken(std::int32_t r) const {
     return taken_ != nullptr && (*taken_)[static_cast<std::size_t>(r)] != 0;
   }

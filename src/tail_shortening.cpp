@@ -49,7 +49,9 @@ bool move_earlier(Lns& lns, std::int32_t r, const TailOptions& options, TailRepo
   ++report.searches;
   if (lns.replan(group, nullptr, true) > 0) return true;
   for (std::size_t k = 0; k < options.group_tries && report.searches < options.max_searches; ++k) {
-    group = lns.group_around(r);
+    // The second half of the tries take twice as many robots.
+    const std::size_t size = options.neighborhood * (2 * k < options.group_tries ? 1 : 2);
+    group = lns.group_around(r, std::max<std::size_t>(size, 1));
     ++report.searches;
     const std::int32_t before = lns.finish(r);
     // First with r planned first, the others around it; then in random orders. Kept when the
@@ -78,7 +80,6 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
   report.used = true;
   const MoveTable moves(graph);
   ImproveOptions lns_options;  // Lns keeps a reference: it lives as long as the searcher
-  lns_options.neighborhood = std::max<std::size_t>(options.neighborhood, 1);
   lns_options.max_expansions =
       options.max_expansions > 0 ? options.max_expansions
                                  : std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
