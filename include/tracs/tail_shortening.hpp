@@ -6,7 +6,8 @@
 // round takes the robot that finishes last and searches for it alone for a path that ends
 // earlier; when there is none, it replans that robot together with the robots around it (those
 // crossing its goal last and those on its shortest route; the neighbourhoods of
-// plan_improvement.hpp), first with that robot planned first, then in random orders, and keeps
+// plan_improvement.hpp; the last two of four tries twice as large), first with that robot
+// planned first, then in random orders, and keeps
 // the new paths when their sum is lower and the robot ends earlier. The pass ends when the last
 // robot cannot be moved earlier that way, or at its bounds. Every plan it keeps is valid; moves
 // follow the routing graph's allowed moves.
@@ -39,7 +40,7 @@ struct TailOptions {
   double ratio = 2.0;
   std::size_t max_searches = 256;  // searches in all (a neighbourhood's counts once)
   std::size_t group_tries = 4;     // neighbourhoods tried for a robot that cannot go alone
-  std::size_t neighborhood = 8;    // robots in one of them
+  std::size_t neighborhood = 8;    // robots in one of them (twice as many in the second half)
   // States one search may expand before it gives up (0: the larger of 20,000 and four per
   // cell of the routing graph, the bound of the replanning in plan_improvement.hpp).
   std::size_t max_expansions = 0;
