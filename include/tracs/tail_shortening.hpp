@@ -13,7 +13,7 @@
 // follow the routing graph's allowed moves.
 //
 // warehouse-20-40-10-2-1 at N = 1000, random-1 (the scheduler and its search made the plan):
-// makespan 1,109 -> 433 and flowtime 207,757 -> 202,113 in 34 searches, 18-38 ms.
+// makespan 1,109 -> 433 and flowtime 207,757 -> 202,086 in 34 searches, 29-53 ms.
 //
 // Deterministic: bounded by searches, never by time (the deadline only cuts it short).
 #pragma once
