@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "lns.hpp"
+#include "planner_parts.hpp"
 
 namespace tracs {
 namespace {
@@ -15,19 +16,12 @@ using improve_detail::Lns;
 // bound each search fills one scratch table again.
 constexpr std::size_t kDistanceBytes = std::size_t{64} << 20;
 
-std::int32_t finish_step(const std::vector<Cell>& path) {
-  auto t = static_cast<std::int32_t>(path.size()) - 1;
-  while (t > 0 && path[static_cast<std::size_t>(t) - 1] == path[static_cast<std::size_t>(t)]) --t;
-  return std::max(t, 0);
-}
-
 // True when the last robot finishes more than `ratio` times later than the median robot.
-bool uneven_end(const std::vector<std::vector<Cell>>& paths, double ratio, TailReport& report) {
-  std::vector<std::int32_t> finish(paths.size());
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    finish[i] = finish_step(paths[i]);
-    report.flowtime_before += finish[i];
-  }
+bool uneven_end(const Instance& inst, const std::vector<std::vector<Cell>>& paths, double ratio,
+                TailReport& report) {
+  std::vector<std::int64_t> finish;
+  plan_detail::read_finish(inst, Variant::kStay, paths, finish);
+  for (const std::int64_t f : finish) report.flowtime_before += f;
   report.makespan_before = *std::max_element(finish.begin(), finish.end());
   const auto mid = finish.begin() + static_cast<std::ptrdiff_t>(finish.size() / 2);
   std::nth_element(finish.begin(), mid, finish.end());
@@ -69,11 +63,11 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
   const auto t0 = std::chrono::steady_clock::now();
   TailReport report;
   const auto done = [&] {
-    report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    report.ms = plan_detail::ms_since(t0);
     return report;
   };
   if (!options.enabled || paths.empty() || paths.size() != inst.size()) return done();
-  const bool uneven = uneven_end(paths, options.ratio, report);
+  const bool uneven = uneven_end(inst, paths, options.ratio, report);
   report.makespan_after = report.makespan_before;
   report.flowtime_after = report.flowtime_before;
   if (!uneven) return done();
