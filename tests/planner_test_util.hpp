@@ -80,4 +80,9 @@ inline void expect_valid_plan(const RoutingGraph& g, const Instance& inst, const
   EXPECT_TRUE(errors.empty()) << errors.front();
 }
 
+// The same for paths that make a `stay` plan of their own instance (instance_of).
+inline void expect_valid_stay_paths(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
+  expect_valid_plan(g, instance_of(paths), stay_solution(paths));
+}
+
 }  // namespace tracs::testutil

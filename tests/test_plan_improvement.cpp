@@ -21,9 +21,7 @@ using testutil::open_graph;
 
 using testutil::instance_of;
 
-void expect_valid(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
-  testutil::expect_valid_plan(g, instance_of(paths), testutil::stay_solution(paths));
-}
+using testutil::expect_valid_stay_paths;
 
 ImproveOptions iterations(std::size_t n) {
   ImproveOptions o;
@@ -43,7 +41,7 @@ TEST(PlanImprovement, DropsNeedlessWaitsOfALoneRobot) {
   EXPECT_EQ(r.accepted, 1U);  // then nothing better is left
   EXPECT_EQ(r.iterations, 4U);
   EXPECT_EQ(paths[0], (std::vector<Cell>{c(0), c(1), c(2), c(3), c(4)}));
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(PlanImprovement, ARobotParksOnlyAfterTheLastRobotCrossingItsGoal) {
@@ -56,11 +54,11 @@ TEST(PlanImprovement, ARobotParksOnlyAfterTheLastRobotCrossingItsGoal) {
   const auto b = [&](int x) { return at(grid, x, 1); };
   std::vector<std::vector<Cell>> paths = {{a(0), a(1), a(2), a(3), a(4)},
                                           {b(2), b(2), b(2), b(2), b(2), b(2), b(2), a(2)}};
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
   const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(20));
   EXPECT_EQ(r.flowtime_before, 4 + 7);
   EXPECT_EQ(r.flowtime_after, 7);
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(PlanImprovement, KeepsToTheAllowedMoves) {
@@ -77,11 +75,11 @@ TEST(PlanImprovement, KeepsToTheAllowedMoves) {
   const auto a = [&](int x) { return at(grid, x, 0); };
   const auto b = [&](int x) { return at(grid, x, 1); };
   std::vector<std::vector<Cell>> paths = {{a(3), a(3), a(3), a(4), b(4), b(3), b(2), b(1), b(0), a(0), a(1)}};
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
   const ImproveReport r = improve_plan(g, instance_of(paths), paths, iterations(3));
   EXPECT_EQ(r.flowtime_after, 8);
   EXPECT_EQ(paths[0], (std::vector<Cell>{a(3), a(4), b(4), b(3), b(2), b(1), b(0), a(0), a(1)}));
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(PlanImprovement, LeavesAnUnsolvedOrForeignPlanAlone) {
@@ -144,7 +142,7 @@ TEST(PlanImprovement, KeepsNoFinishPastTheStepLimit) {
   EXPECT_EQ(r.flowtime_after, 7);
   EXPECT_EQ(paths[0].size(), 5U);  // robot 0 straight on, robot 1 up at step 3
   EXPECT_EQ(paths[1], (std::vector<Cell>{b(2), b(2), b(2), a(2)}));
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
@@ -230,7 +228,7 @@ TEST(PlanImprovement, ParallelRoundsOnASmallPlanTakeOnlyGainsThatFit) {
       {at(grid, 4, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0), at(grid, 3, 0),
        at(grid, 4, 0)},
   };
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
   ImproveOptions o = iterations(40);
   o.neighborhood = 2;
   o.threads = 4;
@@ -238,7 +236,7 @@ TEST(PlanImprovement, ParallelRoundsOnASmallPlanTakeOnlyGainsThatFit) {
   EXPECT_EQ(r.iterations, 40U);
   EXPECT_EQ(r.flowtime_before, 6 + 6 + 6);
   EXPECT_EQ(r.flowtime_after, 4 + 2 + 0);  // every robot straight to its goal
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 }  // namespace

@@ -19,9 +19,7 @@ using Paths = std::vector<std::vector<Cell>>;
 
 using testutil::open_graph;
 
-void expect_valid(const RoutingGraph& g, const Paths& paths) {
-  testutil::expect_valid_plan(g, testutil::instance_of(paths), testutil::stay_solution(paths));
-}
+using testutil::expect_valid_stay_paths;
 
 ImproveOptions replan_only() {  // no time bound, no neighbourhood: the replanning alone
   ImproveOptions o;
@@ -53,7 +51,7 @@ TEST(StagedReplan, TheDeepestGoalGoesFirstStraightToIt) {
   // row.
   const TwoRows m;
   Paths paths = m.staged();
-  expect_valid(m.g, paths);
+  expect_valid_stay_paths(m.g, paths);
   const Paths first = m.first_half();
   const ImproveReport r =
       improve_plan(m.g, testutil::instance_of(paths), paths, replan_only(), nullptr, &first);
@@ -68,7 +66,7 @@ TEST(StagedReplan, TheDeepestGoalGoesFirstStraightToIt) {
   EXPECT_EQ(paths[1], (std::vector<Cell>{m.a(0), m.a(1), m.a(2), m.a(3), m.a(4)}));
   ASSERT_EQ(paths[0].size(), 4U);
   EXPECT_EQ(paths[0].back(), m.a(2));
-  expect_valid(m.g, paths);
+  expect_valid_stay_paths(m.g, paths);
   ASSERT_GE(r.trace.size(), 2U);  // the profile starts from the staged plan
   EXPECT_EQ(r.trace.front().second, 11);
 }

@@ -19,9 +19,7 @@ using testutil::at;
 using testutil::instance_of;
 using testutil::open_graph;
 
-void expect_valid(const RoutingGraph& g, const std::vector<std::vector<Cell>>& paths) {
-  testutil::expect_valid_plan(g, instance_of(paths), testutil::stay_solution(paths));
-}
+using testutil::expect_valid_stay_paths;
 
 TailOptions always() {
   TailOptions o;
@@ -37,7 +35,7 @@ TEST(TailShortening, MovesTheLastRobotEarlierAlone) {
   const auto b = [&](int x) { return at(grid, x, 1); };
   std::vector<std::vector<Cell>> paths = {{a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(1), a(2), a(3), a(4)},
                                           {b(4), b(3), b(2)}};
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
   const TailReport r = shorten_tail(g, instance_of(paths), paths, always());
   EXPECT_TRUE(r.used);
   EXPECT_EQ(r.makespan_before, 10);
@@ -46,7 +44,7 @@ TEST(TailShortening, MovesTheLastRobotEarlierAlone) {
   EXPECT_EQ(r.flowtime_after, 6);
   EXPECT_EQ(r.shortened, 1U);
   EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(TailShortening, MovesTheRobotInTheWayToo) {
@@ -60,7 +58,7 @@ TEST(TailShortening, MovesTheRobotInTheWayToo) {
   std::vector<std::vector<Cell>> paths = {
       {a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(1), a(2), a(3), a(4)},
       {a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), pocket}};
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
   const TailReport r = shorten_tail(g, instance_of(paths), paths, always());
   EXPECT_EQ(r.makespan_before, 11);
   EXPECT_EQ(r.makespan_after, 4);
@@ -69,7 +67,7 @@ TEST(TailShortening, MovesTheRobotInTheWayToo) {
   EXPECT_GT(r.searches, 1U);  // the search alone failed first
   EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
   EXPECT_EQ(paths[1], (std::vector<Cell>{a(2), pocket}));
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 TEST(TailShortening, LeavesAnEvenEndAlone) {
@@ -103,7 +101,7 @@ TEST(TailShortening, APassedDeadlineLeavesThePlanValid) {
   const TailReport r = shorten_tail(g, instance_of(paths), paths, always(), &passed);
   EXPECT_TRUE(r.cut_short);
   EXPECT_EQ(paths, given);
-  expect_valid(g, paths);
+  expect_valid_stay_paths(g, paths);
 }
 
 // warehouse-20-40-10-2-1, random-1, N = 1000: the scheduler leaves two robots to its search,
