@@ -8,6 +8,12 @@ namespace tracs::improve_detail {
 
 Lns::Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
          std::int32_t horizon, std::uint64_t seed, std::size_t distance_bytes)
+    : Lns(grid, moves, options, horizon, seed, GoalDistances(moves, moves.ids(inst.goals))) {
+  dist_.set_memory_bound(distance_bytes);
+}
+
+Lns::Lns(const Grid& grid, const MoveTable& moves, const ImproveOptions& options, std::int32_t horizon,
+         std::uint64_t seed, GoalDistances dist)
     : grid_(grid),
       moves_(moves),
       options_(options),
@@ -15,13 +21,12 @@ Lns::Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const I
       rng_(seed),
       occ_(moves.size()),
       search_(moves),
-      dist_(moves, moves.ids(inst.goals)) {
-  dist_.set_memory_bound(distance_bytes);
-}
+      dist_(std::move(dist)) {}
 
-// The lower bounds start as Manhattan distances, each replaced by the distance along
-// the allowed moves once that robot's table is made: a BFS for every robot up front would
-// cost seconds on the largest presets (20,000 robots, 143k cells).
+// The lower bounds start as Manhattan distances, each replaced by the distance along the
+// allowed moves once that robot's table is made (at once for the tables made before): a BFS
+// for every robot up front would cost seconds on the largest presets (20,000 robots, 143k
+// cells).
 bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst, const Termination* stop) {
   const std::size_t n = inst.size();
   if (paths.size() != n) return false;
@@ -35,6 +40,10 @@ bool Lns::load(const std::vector<std::vector<Cell>>& paths, const Instance& inst
     if (!p || p->back() != moves_.id(inst.goals[i])) return false;
     paths_[i] = std::move(*p);
     lb_[i] = grid_.manhattan(inst.starts[i], inst.goals[i]);
+    if (dist_.has_table(i)) {
+      lb_[i] = static_cast<std::int32_t>(dist_.get(i, paths_[i].front()));
+      exact_[i] = 1;
+    }
   }
   occ_.assign(paths_);
   return true;

@@ -37,6 +37,10 @@ class Lns {
   // `seed` for this searcher's random choices; `distance_bytes` bounds its distance tables.
   Lns(const Grid& grid, const MoveTable& moves, const Instance& inst, const ImproveOptions& options,
       std::int32_t horizon, std::uint64_t seed, std::size_t distance_bytes);
+  // The same with distance tables made before (for the robots' goals, on `moves`), which it
+  // takes over: the replanning before it has most of them.
+  Lns(const Grid& grid, const MoveTable& moves, const ImproveOptions& options, std::int32_t horizon,
+      std::uint64_t seed, GoalDistances dist);
 
   // Takes the plan in; false when it is not a solved plan on the graph's cells or the deadline
   // passed.

@@ -208,6 +208,11 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   const Limits limits{options, stop, options.time_s > 0,
                       t0 + std::chrono::duration_cast<Clock::duration>(
                                std::chrono::duration<double>(std::max(0.0, options.time_s)))};
+  const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
+  // The replanning's distance tables go on to the first searcher (random-1, N = 1000: 1,000
+  // tables it would otherwise make again).
+  GoalDistances dist(moves, moves.ids(inst.goals));
+  dist.set_memory_bound(kDistanceBytes / threads);
   std::int64_t given = -1;  // the flowtime of the plan given, when the replanning replaced it
   if (first_half != nullptr && options.replan_first_half) {
     improve_detail::ReplanLimits rl;
@@ -220,17 +225,21 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
     if (rl.max_ms > 0 && replan_guess_ms(inst.size(), moves.size()) > 4 * rl.max_ms) {
       report.replan.used = report.replan.cut_short = true;  // far past its share: not begun
     } else {
-      given =
-          improve_detail::replan_from_first_half(graph, moves, inst, *first_half, paths, rl, report.replan)
-              .value_or(-1);
+      given = improve_detail::replan_from_first_half(graph, moves, inst, *first_half, paths, dist, rl,
+                                                     report.replan)
+                  .value_or(-1);
     }
   }
-  const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
   std::vector<std::unique_ptr<Lns>> lns;
   for (std::size_t j = 0; j < threads; ++j) {
     // The first searcher draws from the seed itself: one thread gives the plans it always did.
-    lns.push_back(std::make_unique<Lns>(graph.grid(), moves, inst, options, horizon,
-                                        options.seed + j * 0x9E3779B97F4A7C15ULL, kDistanceBytes / threads));
+    const std::uint64_t seed = options.seed + j * 0x9E3779B97F4A7C15ULL;
+    if (j == 0) {
+      lns.push_back(std::make_unique<Lns>(graph.grid(), moves, options, horizon, seed, std::move(dist)));
+    } else {
+      lns.push_back(
+          std::make_unique<Lns>(graph.grid(), moves, inst, options, horizon, seed, kDistanceBytes / threads));
+    }
     if (!lns.back()->load(paths, inst, stop)) {
       report.cut_short = stop != nullptr && stop->time_up();
       report.ms = since(t0);

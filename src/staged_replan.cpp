@@ -36,25 +36,21 @@ std::int64_t flowtime(const std::vector<DensePath>& paths) {
 class Replanner {
  public:
   Replanner(const RoutingGraph& graph, const MoveTable& moves, const Instance& inst,
-            std::vector<DensePath> first, std::vector<DensePath> staged, const ReplanLimits& limits,
-            ReplanReport& report)
+            std::vector<DensePath> first, std::vector<DensePath> staged, GoalDistances& dist,
+            const ReplanLimits& limits, ReplanReport& report)
       : graph_(graph),
         moves_(moves),
         limits_(limits),
         report_(report),
         occ_(moves.size()),
         search_(moves),
-        dist_(moves, moves.ids(inst.goals)),
+        dist_(dist),
         starts_(moves.ids(inst.starts)),
         goals_(moves.ids(inst.goals)),
         first_(std::move(first)),
         staged_(std::move(staged)),
         paths_(first_),
         way_(paths_.size(), Way::kFirstHalf) {
-    // One scratch table, filled again per search: each robot searches once or a few times, and
-    // keeping a table per robot (23 MB on warehouse-10-20-10-2-1 at N = 1000) saved no time
-    // there (median replanning 272 ms against 268 ms, 7 runs each).
-    dist_.set_memory_bound(1);
     occ_.assign(paths_);
   }
 
@@ -87,7 +83,7 @@ class Replanner {
   ReplanReport& report_;
   OccupancyTable occ_;
   SpaceTimeSearch search_;
-  GoalDistances dist_;
+  GoalDistances& dist_;  // kept for the neighbourhood search after this one
   std::vector<std::int32_t> starts_, goals_;
   std::vector<DensePath> first_, staged_, paths_;
   std::vector<std::int32_t> stuck_;
@@ -219,7 +215,7 @@ bool Replanner::settle(const std::vector<std::int32_t>& order) {
 std::optional<std::int64_t> replan_from_first_half(const RoutingGraph& graph, const MoveTable& moves,
                                                    const Instance& inst,
                                                    const std::vector<std::vector<Cell>>& first_half,
-                                                   std::vector<std::vector<Cell>>& paths,
+                                                   std::vector<std::vector<Cell>>& paths, GoalDistances& dist,
                                                    const ReplanLimits& limits, ReplanReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   report = ReplanReport{};
@@ -238,7 +234,7 @@ std::optional<std::int64_t> replan_from_first_half(const RoutingGraph& graph, co
       return done();
   }
   const std::int64_t before = flowtime(*staged);
-  Replanner replanner(graph, moves, inst, std::move(*first), std::move(*staged), limits, report);
+  Replanner replanner(graph, moves, inst, std::move(*first), std::move(*staged), dist, limits, report);
   const std::vector<std::int32_t> order = replanner.order();
   const bool finished = replanner.first_pass(order) && replanner.settle(order);
   replanner.count(report);

@@ -42,13 +42,14 @@ struct ReplanLimits {
 };
 
 // first_half[i]: robot i's path from its start to where it waits (it stays there), conflict
-// free among all robots; paths: a valid stay plan; moves: the graph's MoveTable. Replaces
+// free among all robots; paths: a valid stay plan; moves: the graph's MoveTable; dist: the
+// robots' distance tables, which the search after this one goes on using. Replaces
 // `paths` when the replanned plan has the lower flowtime and returns the flowtime of the plan
 // it replaced (nothing when it kept it); `report` says how it went either way.
 std::optional<std::int64_t> replan_from_first_half(const RoutingGraph& graph, const MoveTable& moves,
                                                    const Instance& inst,
                                                    const std::vector<std::vector<Cell>>& first_half,
-                                                   std::vector<std::vector<Cell>>& paths,
+                                                   std::vector<std::vector<Cell>>& paths, GoalDistances& dist,
                                                    const ReplanLimits& limits, ReplanReport& report);
 
 }  // namespace tracs::improve_detail

@@ -66,5 +66,23 @@ TEST_F(BusyCorridor, NoPathWhenTheHorizonIsBeforeTheEarliestFinish) {
   EXPECT_TRUE(plan(26, out));
 }
 
+// The tables the replanning makes are handed on to the neighbourhood search, which reads
+// has_table() to take exact lower bounds from them: a table counts once started and kept, and
+// not after reset() or past the memory bound.
+TEST_F(BusyCorridor, DistanceTablesCountAsMadeOnceStartedAndKept) {
+  GoalDistances dist(moves, std::vector<std::int32_t>{id(7, 0), id(0, 0)});
+  EXPECT_FALSE(dist.has_table(0));
+  EXPECT_EQ(dist.get(0, id(7, 0)), 0U);  // the goal itself needs no table
+  EXPECT_FALSE(dist.has_table(0));
+  EXPECT_EQ(dist.get(0, id(3, 0)), 4U);
+  EXPECT_TRUE(dist.has_table(0));
+  EXPECT_FALSE(dist.has_table(1));
+  dist.reset(0);
+  EXPECT_FALSE(dist.has_table(0));
+  dist.set_memory_bound(1);  // no table kept: each one is a scratch table
+  EXPECT_EQ(dist.table(1)[static_cast<std::size_t>(id(7, 0))], 7U);
+  EXPECT_FALSE(dist.has_table(1));
+}
+
 }  // namespace
 }  // namespace tracs::improve_detail

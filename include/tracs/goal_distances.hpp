@@ -58,6 +58,8 @@ class GoalDistances {
   // again per call (0, the default: no bound; with a goal penalty every table is kept). A 10k fleet on a
   // 143k-cell map would need 5.7 GB.
   void set_memory_bound(std::size_t bytes) { max_bytes_ = bytes; }
+  // True when robot i's table has been started (and is kept): get(i, .) then costs little.
+  bool has_table(std::size_t i) const { return !tables_[i].dist.empty(); }
   // Drops robot i's table; the next get(i, .) starts it again (after the mask changed).
   void reset(std::size_t i);
   // Bytes of one robot's table once started (distances, and the settled flags with a penalty).
