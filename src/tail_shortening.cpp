@@ -37,8 +37,22 @@ std::int32_t last_robot(const Lns& lns, std::size_t n) {
   return last;
 }
 
-// Robot r moved earlier alone or with the robots around it; false when no try did.
-bool move_earlier(Lns& lns, std::int32_t r, const TailOptions& options, TailReport& report) {
+// The robots that finish after step `after`, latest first, at most `cap` of them.
+std::vector<std::int32_t> late_group(const Lns& lns, std::size_t n, std::int64_t after, std::size_t cap) {
+  std::vector<std::int32_t> late;
+  for (std::int32_t x = 0; x < static_cast<std::int32_t>(n); ++x) {
+    if (lns.finish(x) > after) late.push_back(x);
+  }
+  std::stable_sort(late.begin(), late.end(),
+                   [&](std::int32_t a, std::int32_t b) { return lns.finish(a) > lns.finish(b); });
+  if (late.size() > cap) late.resize(cap);
+  return late;
+}
+
+// Robot r moved earlier alone, with the robots around it, or with the other late robots
+// (those finishing after `late_after`); false when no try did.
+bool move_earlier(Lns& lns, std::int32_t r, std::size_t n, std::int64_t late_after,
+                  const TailOptions& options, TailReport& report) {
   std::vector<std::int32_t> group{r};
   ++report.searches;
   if (lns.replan(group, nullptr, true) > 0) return true;
@@ -51,6 +65,27 @@ bool move_earlier(Lns& lns, std::int32_t r, const TailOptions& options, TailRepo
     // First with r planned first, the others around it; then in random orders. Kept when the
     // sum drops, even if r does not end earlier (then it is tried again).
     if (lns.replan(group, nullptr, false, k > 0) > 0 && lns.finish(r) < before) return true;
+  }
+  // Late robots that hold each other up (goals on each other's ways, in a pocket that parked
+  // robots close) are rarely all around one of them: replanned together, latest first, eight
+  // and then sixteen of them (warehouse-20-40-10-2-1, N = 1000: random-24's makespan 912 ->
+  // 435, random-25's 789 -> 409; sixteen alone left random-25, more than that both).
+  // Only for a tail well past the late robots' step: where the last robot ends just past it,
+  // the group seldom moves it and costs more than the neighbourhoods (warehouse-20-40 at
+  // N = 500: about 4 ms a plan for under 1% of flowtime and no step of makespan).
+  if (!options.late_group || 2 * static_cast<std::int64_t>(lns.finish(r)) <= 3 * late_after) return false;
+  const std::size_t size = std::max<std::size_t>(options.neighborhood, 1);
+  for (const std::size_t cap : {size, 2 * size}) {  // the smaller group fits more often
+    if (report.searches >= options.max_searches) return false;
+    group = late_group(lns, n, late_after, cap);
+    if (group.size() < 2) continue;  // r alone was tried first
+    ++report.searches;
+    const std::int32_t before = lns.finish(r);
+    if (lns.replan(group, nullptr, false, false) > 0 && lns.finish(r) < before) {
+      ++report.late_kept;
+      return true;
+    }
+    if (group.size() < cap) return false;  // the larger group would be the same
   }
   return false;
 }
@@ -83,6 +118,9 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
     report.cut_short = stop != nullptr && stop->time_up();
     return done();
   }
+  // Late: past the trigger's step (past the median when the pass runs always).
+  const auto late_after =
+      static_cast<std::int64_t>(std::max(options.ratio, 1.0) * static_cast<double>(report.finish_median));
   std::vector<std::uint8_t> stuck(inst.size(), 0);
   while (report.searches < options.max_searches) {
     if (stop != nullptr && stop->time_up()) {
@@ -91,7 +129,7 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
     }
     const std::int32_t r = last_robot(lns, inst.size());
     if (stuck[static_cast<std::size_t>(r)]) break;
-    if (move_earlier(lns, r, options, report)) {
+    if (move_earlier(lns, r, inst.size(), late_after, options, report)) {
       ++report.shortened;
     } else {
       stuck[static_cast<std::size_t>(r)] = 1;

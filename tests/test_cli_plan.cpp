@@ -63,6 +63,8 @@ TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
   const auto& t = j["metrics"]["tail"];
   EXPECT_TRUE(t["used"].get<bool>());
   EXPECT_LE(t["searches"].get<int>(), 16);
+  EXPECT_TRUE(j["params"]["tail_late_group"].get<bool>());
+  EXPECT_LE(t["late_kept"].get<int>(), t["shortened"].get<int>());
   EXPECT_EQ(j["metrics"]["makespan"].get<long long>(), t["makespan_after"].get<long long>());
   EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), t["flowtime_after"].get<long long>());
   const std::string summary = "tail=" + std::to_string(t["makespan_before"].get<long long>()) + "->" +

@@ -1,5 +1,5 @@
 // Tail shortening (tail_shortening.hpp): exact small plans, the trigger, the deadline, and the
-// planner's pass on a fleet whose scheduler run and search leave a long tail. Every plan goes
+// planner's pass on fleets whose scheduler run and search leave a long tail. Every plan goes
 // through the validator and check_plan.
 #include <gtest/gtest.h>
 
@@ -70,6 +70,45 @@ TEST(TailShortening, MovesTheRobotInTheWayToo) {
   expect_valid_stay_paths(g, paths);
 }
 
+TEST(TailShortening, ReplansTheLateRobotsTogether) {
+  // The corridor and pocket above, and three robots on a row of their own that finish after one
+  // move, so that robots 0 and 1 are the late ones. With no neighbourhood around robot 0
+  // (group_tries = 0) only the group of late robots, robot 0 first, can move it earlier.
+  const Grid grid = testutil::grid_from({".....@@@@", "@@.@@@@@@", "@@@@@@@@@", "........."});
+  const RoutingGraph g = open_graph(grid);
+  const auto a = [&](int x) { return at(grid, x, 0); };
+  const auto d = [&](int x) { return at(grid, x, 3); };
+  const Cell pocket = at(grid, 2, 1);
+  const std::vector<std::vector<Cell>> given = {
+      {a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(0), a(1), a(2), a(3), a(4)},
+      {a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), a(2), pocket},
+      {d(0), d(1)},
+      {d(3), d(4)},
+      {d(6), d(7)}};
+  expect_valid_stay_paths(g, given);
+  TailOptions o;
+  o.ratio = 1;  // the median finish is 1: robots 0 and 1 finish after it
+  o.group_tries = 0;
+  o.neighborhood = 1;  // late groups of one (robot 0 alone again: skipped) and of two
+  std::vector<std::vector<Cell>> paths = given;
+  const TailReport r = shorten_tail(g, instance_of(paths), paths, o);
+  EXPECT_EQ(r.finish_median, 1);
+  EXPECT_EQ(r.makespan_before, 11);
+  EXPECT_EQ(r.makespan_after, 4);
+  EXPECT_EQ(r.flowtime_after, 4 + 1 + 3);
+  EXPECT_EQ(r.late_kept, 1U);
+  EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
+  EXPECT_EQ(paths[1], (std::vector<Cell>{a(2), pocket}));
+  expect_valid_stay_paths(g, paths);
+  // Without the late group nothing moves robot 0.
+  o.late_group = false;
+  paths = given;
+  const TailReport without = shorten_tail(g, instance_of(paths), paths, o);
+  EXPECT_EQ(without.makespan_after, 11);
+  EXPECT_EQ(without.late_kept, 0U);
+  EXPECT_EQ(paths, given);
+}
+
 TEST(TailShortening, LeavesAnEvenEndAlone) {
   // Both robots wait needlessly, but neither ends more than twice as late as the median: by the
   // default ratio the pass does not run and the plan stays as it is.
@@ -129,6 +168,30 @@ TEST(TailShortening, ThePlannerCutsTheTailOfASearchedPlan) {
   // The same plan again: the pass is bounded by searches, not by time.
   const PlanResult again = solve(data.bg, data.inst, PlanOptions{});
   EXPECT_EQ(again.solution.paths, res.solution.paths);
+}
+
+// warehouse-20-40-10-2-1, random-24, N = 1000: five robots finish after step 850, their goals
+// on each other's ways in a pocket that parked robots close; no neighbourhood around the last
+// one moves it, the group of the late robots does.
+TEST(TailShortening, TheLateGroupOpensAPocketOfLateRobots) {
+  const auto data =
+      testutil::data_instance("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-24.scen", 1000);
+  PlanOptions without;
+  without.tail.late_group = false;
+  const PlanResult before = solve(data.bg, data.inst, without);
+  ASSERT_EQ(before.status, PlanStatus::kSolved) << before.message;
+  ASSERT_TRUE(before.metrics.tail.used);
+  EXPECT_EQ(before.metrics.tail.late_kept, 0U);
+  EXPECT_GT(2 * before.metrics.tail.makespan_after, before.metrics.tail.makespan_before);  // not halved
+  const PlanResult res = solve(data.bg, data.inst, PlanOptions{});
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const TailReport& t = res.metrics.tail;
+  EXPECT_GE(t.late_kept, 1U);
+  EXPECT_EQ(t.makespan_before, before.metrics.tail.makespan_before);
+  EXPECT_LT(2 * t.makespan_after, t.makespan_before);  // more than halved
+  EXPECT_LT(t.flowtime_after, before.metrics.tail.flowtime_after);
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(data.bg.graph, data.inst, res.solution);
 }
 
 }  // namespace

@@ -7,13 +7,15 @@
 // earlier; when there is none, it replans that robot together with the robots around it (those
 // crossing its goal last and those on its shortest route; the neighbourhoods of
 // plan_improvement.hpp; the last two of four tries twice as large), first with that robot
-// planned first, then in random orders, and keeps
-// the new paths when their sum is lower and the robot ends earlier. The pass ends when the last
-// robot cannot be moved earlier that way, or at its bounds. Every plan it keeps is valid; moves
-// follow the routing graph's allowed moves.
+// planned first, then in random orders; and when those fail while the robot still ends far
+// past the trigger's step, together with the other robots that finish late, latest first,
+// eight and then sixteen of them. It keeps the new paths when their sum is lower and the robot
+// ends earlier. The pass ends when the last robot cannot be moved earlier that way, or at its
+// bounds. Every plan it keeps is valid; moves follow the routing graph's allowed moves.
 //
-// warehouse-20-40-10-2-1 at N = 1000, random-1 (the scheduler and its search made the plan):
-// makespan 1,109 -> 433 and flowtime 207,757 -> 202,086 in 34 searches, 29-53 ms.
+// warehouse-20-40-10-2-1 at N = 1000 (the scheduler and its search made the plans): random-1's
+// makespan 1,109 -> 433 and flowtime 207,757 -> 202,086 in 34 searches, 29-53 ms; random-24's
+// 912 -> 435 and random-25's 812 -> 409, which only the late group moves.
 //
 // Deterministic: bounded by searches, never by time (the deadline only cuts it short).
 #pragma once
@@ -41,6 +43,10 @@ struct TailOptions {
   std::size_t max_searches = 256;  // searches in all (a neighbourhood's counts once)
   std::size_t group_tries = 4;     // neighbourhoods tried for a robot that cannot go alone
   std::size_t neighborhood = 8;    // robots in one of them (twice as many in the second half)
+  // When those fail and the last robot finishes more than 1.5 times after the trigger's step
+  // (`ratio` times the median): the robots finishing after that step, latest first,
+  // `neighborhood` and then twice as many of them, replanned together.
+  bool late_group = true;
   // States one search may expand before it gives up (0: the larger of 20,000 and four per
   // cell of the routing graph, the bound of the replanning in plan_improvement.hpp).
   std::size_t max_expansions = 0;
@@ -50,6 +56,7 @@ struct TailOptions {
 struct TailReport {
   bool used = false;  // the plan's end was uneven enough (TailOptions::ratio) and the pass ran
   std::size_t searches = 0, shortened = 0;  // rounds run, and those that moved the last robot earlier
+  std::size_t late_kept = 0;                // of those, by the group of late robots
   std::int64_t makespan_before = 0, makespan_after = 0;
   std::int64_t finish_median = 0;  // of the finish steps given: the trigger's yardstick
   std::int64_t flowtime_before = 0, flowtime_after = 0;
