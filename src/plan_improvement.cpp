@@ -209,8 +209,8 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
                       t0 + std::chrono::duration_cast<Clock::duration>(
                                std::chrono::duration<double>(std::max(0.0, options.time_s)))};
   const std::size_t threads = std::clamp<std::size_t>(options.threads, 1, 64);
-  // The replanning's distance tables go on to the first searcher (random-1, N = 1000: 1,000
-  // tables it would otherwise make again).
+  // The replanning's distance tables go on to the searchers (random-1, N = 1000: 1,000 tables
+  // each would otherwise make again).
   GoalDistances dist(moves, moves.ids(inst.goals));
   dist.set_memory_bound(kDistanceBytes / threads);
   std::int64_t given = -1;  // the flowtime of the plan given, when the replanning replaced it
