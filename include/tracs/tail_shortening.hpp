@@ -9,9 +9,10 @@
 // plan_improvement.hpp; the last two of four tries twice as large), first with that robot
 // planned first, then in random orders; and when those fail while the robot still ends far
 // past the trigger's step, together with the other robots that finish late, latest first,
-// eight and then sixteen of them. It keeps the new paths when their sum is lower and the robot
-// ends earlier. The pass ends when the last robot cannot be moved earlier that way, or at its
-// bounds. Every plan it keeps is valid; moves follow the routing graph's allowed moves.
+// eight and then sixteen of them. It keeps new paths whenever their sum is lower, and a round
+// counts when the robot ends earlier. The pass ends when the last robot cannot be moved
+// earlier that way, or at its bounds. Every plan it keeps is valid; moves follow the routing
+// graph's allowed moves.
 //
 // warehouse-20-40-10-2-1 at N = 1000 (the scheduler and its search made the plans): random-1's
 // makespan 1,109 -> 433 and flowtime 207,757 -> 202,086 in 34 searches, 29-53 ms; random-24's
