@@ -142,5 +142,28 @@ TEST(StagedReplan, ReplansTheStagedDenseFleetThroughThePlanner) {
   EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
 }
 
+TEST(StagedReplan, ParallelSearchersGoOnFromTheReplanningsTables) {
+  // The same fleet, then 40 neighbourhoods in rounds of two searchers. Both start from the
+  // replanning's distance tables (the first from a copy); bounded by iterations the plan is
+  // the same for a seed and a number of searchers, valid, and no longer than the replanned one.
+  const testutil::DenseFleet fleet = testutil::dense_fleet();
+  const auto& [inst, bg] = fleet.data;
+  PlanOptions opt = fleet.options;
+  opt.improve = true;
+  opt.improvement = replan_only();
+  opt.improvement.iterations = 40;
+  opt.improvement.threads = 2;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  const ImproveReport& r = res.metrics.improve;
+  EXPECT_TRUE(r.replan.kept);
+  EXPECT_EQ(r.iterations, 40U);
+  EXPECT_LE(res.metrics.flowtime, r.replan.flowtime);
+  EXPECT_EQ(res.metrics.flowtime, r.flowtime_after);
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(bg.graph, inst, res.solution);
+  EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths);
+}
+
 }  // namespace
 }  // namespace tracs
