@@ -49,8 +49,42 @@ std::vector<std::int32_t> late_group(const Lns& lns, std::size_t n, std::int64_t
   return late;
 }
 
-// Robot r moved earlier alone, with the robots around it, or with the other late robots
-// (those finishing after `late_after`); false when no try did.
+// One search of the pass: the group replanned (r first unless `shuffle`), kept when the sum
+// drops, even if r does not end earlier (then it is tried again); true when r ends earlier.
+bool group_moves_earlier(Lns& lns, std::int32_t r, std::vector<std::int32_t>& group, bool shuffle,
+                         TailReport& report) {
+  ++report.searches;
+  const std::int32_t before = lns.finish(r);
+  return lns.replan(group, nullptr, false, shuffle) > 0 && lns.finish(r) < before;
+}
+
+// Late robots that hold each other up (goals on each other's ways, in a pocket that parked
+// robots close) are rarely all around one of them: replanned together, latest first, eight and
+// then sixteen of them (warehouse-20-40-10-2-1, N = 1000: random-24's makespan 912 -> 435,
+// random-25's 789 -> 409; sixteen alone left random-25, more than that both). Only for a tail
+// well past the late robots' step (those finishing after `late_after`): where the last robot
+// ends just past it, the group seldom moves it and costs more than the neighbourhoods
+// (warehouse-20-40 at N = 500: about 4 ms a plan for under 1% of flowtime and no step of
+// makespan).
+bool late_robots_move_earlier(Lns& lns, std::int32_t r, std::size_t n, std::int64_t late_after,
+                              const TailOptions& options, TailReport& report) {
+  if (!options.late_group || 2 * static_cast<std::int64_t>(lns.finish(r)) <= 3 * late_after) return false;
+  const std::size_t size = std::max<std::size_t>(options.neighborhood, 1);
+  for (const std::size_t cap : {size, 2 * size}) {  // the smaller group fits more often
+    if (report.searches >= options.max_searches) return false;
+    std::vector<std::int32_t> group = late_group(lns, n, late_after, cap);
+    if (group.size() < 2) continue;  // r alone was tried first
+    if (group_moves_earlier(lns, r, group, false, report)) {
+      ++report.late_kept;
+      return true;
+    }
+    if (group.size() < cap) return false;  // the larger group would be the same
+  }
+  return false;
+}
+
+// Robot r moved earlier alone, with the robots around it, or with the other late robots;
+// false when no try did.
 bool move_earlier(Lns& lns, std::int32_t r, std::size_t n, std::int64_t late_after,
                   const TailOptions& options, TailReport& report) {
   std::vector<std::int32_t> group{r};
@@ -60,34 +94,10 @@ bool move_earlier(Lns& lns, std::int32_t r, std::size_t n, std::int64_t late_aft
     // The second half of the tries take twice as many robots.
     const std::size_t size = options.neighborhood * (2 * k < options.group_tries ? 1 : 2);
     group = lns.group_around(r, std::max<std::size_t>(size, 1));
-    ++report.searches;
-    const std::int32_t before = lns.finish(r);
-    // First with r planned first, the others around it; then in random orders. Kept when the
-    // sum drops, even if r does not end earlier (then it is tried again).
-    if (lns.replan(group, nullptr, false, k > 0) > 0 && lns.finish(r) < before) return true;
+    // First with r planned first, the others around it; then in random orders.
+    if (group_moves_earlier(lns, r, group, k > 0, report)) return true;
   }
-  // Late robots that hold each other up (goals on each other's ways, in a pocket that parked
-  // robots close) are rarely all around one of them: replanned together, latest first, eight
-  // and then sixteen of them (warehouse-20-40-10-2-1, N = 1000: random-24's makespan 912 ->
-  // 435, random-25's 789 -> 409; sixteen alone left random-25, more than that both).
-  // Only for a tail well past the late robots' step: where the last robot ends just past it,
-  // the group seldom moves it and costs more than the neighbourhoods (warehouse-20-40 at
-  // N = 500: about 4 ms a plan for under 1% of flowtime and no step of makespan).
-  if (!options.late_group || 2 * static_cast<std::int64_t>(lns.finish(r)) <= 3 * late_after) return false;
-  const std::size_t size = std::max<std::size_t>(options.neighborhood, 1);
-  for (const std::size_t cap : {size, 2 * size}) {  // the smaller group fits more often
-    if (report.searches >= options.max_searches) return false;
-    group = late_group(lns, n, late_after, cap);
-    if (group.size() < 2) continue;  // r alone was tried first
-    ++report.searches;
-    const std::int32_t before = lns.finish(r);
-    if (lns.replan(group, nullptr, false, false) > 0 && lns.finish(r) < before) {
-      ++report.late_kept;
-      return true;
-    }
-    if (group.size() < cap) return false;  // the larger group would be the same
-  }
-  return false;
+  return late_robots_move_earlier(lns, r, n, late_after, options, report);
 }
 
 }  // namespace
