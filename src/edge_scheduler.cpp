@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "scheduler_state.hpp"
 #include "scheduler_watchdog.hpp"
@@ -104,6 +106,129 @@ void react(State& s, std::int32_t i) {
   }
 }
 
+// Each robot on its start with its route (a route that does not fit is replaced by a
+// shortest one); the message when a robot has none.
+std::optional<std::string> load_robots(State& s, const Instance& inst,
+                                       std::vector<std::vector<Cell>>& routes) {
+  const auto n = static_cast<std::int32_t>(inst.size());
+  s.robots.resize(n);
+  s.want.assign(n, kNoCell);
+  s.req.assign(n, Request::kNone);
+  s.stack_at.assign(n, 0);
+  s.next_claimant.assign(n, kNone);
+  s.stuck_aside.assign(n, -1);
+  for (std::int32_t i = 0; i < n; ++i) {
+    Robot& r = s.robots[i];
+    r.cell = inst.starts[i];
+    r.goal = inst.goals[i];
+    if (!s.grid.is_free(r.cell) || !s.grid.is_free(r.goal) || s.occ[r.cell] >= 0) {
+      throw std::invalid_argument(fmt::format("EdgeScheduler::run: robot {} has a bad or shared start", i));
+    }
+    s.occ[r.cell] = i;
+    r.route = std::move(routes[i]);
+    if (!route_ok(s.graph, r.route, r.cell, r.goal) &&
+        !s.search.find(r.cell, r.goal, SearchCosts{}, r.route)) {
+      const Point a = s.grid.point(r.cell);
+      const Point b = s.grid.point(r.goal);
+      return fmt::format("robot {}: no route from ({},{}) to ({},{}) along the allowed moves", i, a.x, a.y,
+                         b.x, b.y);
+    }
+    r.path.reserve(r.route.size() + r.route.size() / 2 + 8);
+    r.path.push_back(r.cell);
+  }
+  return std::nullopt;
+}
+
+// Demand along every route, then the robots that start on their goals arrive at once.
+void start_robots(State& s, std::vector<std::int32_t>& vanishing) {
+  const auto n = static_cast<std::int32_t>(s.robots.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.robots[i].route.size() > 1) add_demand(s, i);
+  }
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (s.robots[i].route.size() == 1) {
+      arrive(s, i);
+      if (s.robots[i].phase == Phase::kMoving) count_in(s, i);
+      // A robot that starts on its goal leaves the floor (vanish) like any other arrival.
+      if (s.robots[i].phase == Phase::kGone) vanishing.push_back(i);
+    } else {
+      count_in(s, i);
+    }
+  }
+  if (s.opt.variant == Variant::kStay && s.opt.parking_order) build_gates(s);
+}
+
+// Requests: the next cell of every moving robot's route (detours first, where cheap). Only
+// these robots can move this step, so the loops up to the moves run over them alone.
+void request_moves(State& s) {
+  s.active.clear();
+  const auto n = static_cast<std::int32_t>(s.robots.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    Robot& r = s.robots[i];
+    if (r.phase != Phase::kMoving) {
+      s.want[i] = kNoCell;
+      s.req[i] = Request::kNone;
+      continue;
+    }
+    s.active.push_back(i);
+    if (s.opt.variant == Variant::kStay && s.decision[r.cell]) {
+      if (s.opt.parking_order) apply_gate(s, i);
+      if (s.opt.detours) try_detour(s, i);
+    }
+    s.want[i] = r.route[r.pos + 1];
+    s.req[i] = Request::kAsked;
+  }
+  for (const std::int32_t i : s.active) {
+    if (s.req[i] == Request::kAsked && !admit(s, i)) s.req[i] = Request::kHeld;
+  }
+}
+
+// The robots whose moves were granted go to `movers`; the others wait, and those still held
+// try the recovery moves.
+void sort_moves(State& s, std::vector<std::int32_t>& movers) {
+  movers.clear();
+  for (const std::int32_t i : s.active) {
+    if (s.want[i] == kNoCell) continue;
+    Robot& r = s.robots[i];
+    if (s.req[i] == Request::kMoves) {
+      movers.push_back(i);
+      r.wait = 0;
+    } else {
+      ++s.stats.contention_events;
+      ++r.wait;
+    }
+  }
+  for (auto it = s.active.rbegin(); it != s.active.rend(); ++it) {  // higher ids step aside first
+    const std::int32_t i = *it;
+    if (s.want[i] != kNoCell && s.req[i] != Request::kMoves) react(s, i);
+  }
+}
+
+// The granted moves (all cells vacated first), then every moving robot's step on its path and
+// the arrivals.
+void advance(State& s, const std::vector<std::int32_t>& movers, std::vector<std::int32_t>& vanishing) {
+  for (std::int32_t i : movers) s.occ[s.robots[i].cell] = kNone;
+  for (std::int32_t i : movers) {
+    Robot& r = s.robots[i];
+    const Cell from = r.cell;
+    r.cell = r.route[++r.pos];
+    s.occ[r.cell] = i;
+    on_moved(s, i, from);
+    advance_demand(s, i);
+  }
+  s.stats.moves += static_cast<std::int64_t>(movers.size());
+  const auto n = static_cast<std::int32_t>(s.robots.size());
+  for (std::int32_t i = 0; i < n; ++i) {
+    Robot& r = s.robots[i];
+    if (r.phase != Phase::kMoving) continue;
+    r.path.push_back(r.cell);
+    if (static_cast<std::size_t>(r.pos) + 1 == r.route.size()) {
+      arrive(s, i);
+      if (r.phase == Phase::kGone) vanishing.push_back(i);
+    }
+  }
+}
+
 }  // namespace
 
 }  // namespace sched
@@ -126,48 +251,13 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
   State s(*graph_, options_);
   ScheduleResult out;
   out.solution.variant = options_.variant;
-  s.robots.resize(n);
-  s.want.assign(n, kNoCell);
-  s.req.assign(n, Request::kNone);
-  s.stack_at.assign(n, 0);
-  s.next_claimant.assign(n, kNone);
-  s.stuck_aside.assign(n, -1);
-  for (std::int32_t i = 0; i < n; ++i) {
-    Robot& r = s.robots[i];
-    r.cell = inst.starts[i];
-    r.goal = inst.goals[i];
-    if (!s.grid.is_free(r.cell) || !s.grid.is_free(r.goal) || s.occ[r.cell] >= 0) {
-      throw std::invalid_argument(fmt::format("EdgeScheduler::run: robot {} has a bad or shared start", i));
-    }
-    s.occ[r.cell] = i;
-    r.route = std::move(routes[i]);
-    if (!route_ok(*graph_, r.route, r.cell, r.goal) &&
-        !s.search.find(r.cell, r.goal, SearchCosts{}, r.route)) {
-      out.status = PlanStatus::kNoRoute;
-      const Point a = s.grid.point(r.cell);
-      const Point b = s.grid.point(r.goal);
-      out.message = fmt::format("robot {}: no route from ({},{}) to ({},{}) along the allowed moves", i, a.x,
-                                a.y, b.x, b.y);
-      return out;
-    }
-    r.path.reserve(r.route.size() + r.route.size() / 2 + 8);
-    r.path.push_back(r.cell);
-  }
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (s.robots[i].route.size() > 1) add_demand(s, i);
+  if (auto no_route = load_robots(s, inst, routes)) {
+    out.status = PlanStatus::kNoRoute;
+    out.message = std::move(*no_route);
+    return out;
   }
   std::vector<std::int32_t> vanishing;
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (s.robots[i].route.size() == 1) {
-      arrive(s, i);
-      if (s.robots[i].phase == Phase::kMoving) count_in(s, i);
-      // A robot that starts on its goal leaves the floor (vanish) like any other arrival.
-      if (s.robots[i].phase == Phase::kGone) vanishing.push_back(i);
-    } else {
-      count_in(s, i);
-    }
-  }
-  if (options_.variant == Variant::kStay && options_.parking_order) build_gates(s);
+  start_robots(s, vanishing);
   Watchdog watchdog(s);
   std::vector<std::int32_t> movers;
   for (;; ++s.t) {
@@ -185,63 +275,10 @@ ScheduleResult EdgeScheduler::run(const Instance& inst, std::vector<std::vector<
       out.message = *why;
       break;
     }
-    // Requests: the next cell of every moving robot's route (detours first, where cheap). Only
-    // these robots can move this step, so the loops up to the moves run over them alone.
-    s.active.clear();
-    for (std::int32_t i = 0; i < n; ++i) {
-      Robot& r = s.robots[i];
-      if (r.phase != Phase::kMoving) {
-        s.want[i] = kNoCell;
-        s.req[i] = Request::kNone;
-        continue;
-      }
-      s.active.push_back(i);
-      if (options_.variant == Variant::kStay && s.decision[r.cell]) {
-        if (options_.parking_order) apply_gate(s, i);
-        if (options_.detours) try_detour(s, i);
-      }
-      s.want[i] = r.route[r.pos + 1];
-      s.req[i] = Request::kAsked;
-    }
-    for (const std::int32_t i : s.active) {
-      if (s.req[i] == Request::kAsked && !admit(s, i)) s.req[i] = Request::kHeld;
-    }
+    request_moves(s);
     resolve_moves(s);
-    movers.clear();
-    for (const std::int32_t i : s.active) {
-      if (s.want[i] == kNoCell) continue;
-      Robot& r = s.robots[i];
-      if (s.req[i] == Request::kMoves) {
-        movers.push_back(i);
-        r.wait = 0;
-      } else {
-        ++s.stats.contention_events;
-        ++r.wait;
-      }
-    }
-    for (auto it = s.active.rbegin(); it != s.active.rend(); ++it) {  // higher ids step aside first
-      const std::int32_t i = *it;
-      if (s.want[i] != kNoCell && s.req[i] != Request::kMoves) react(s, i);
-    }
-    for (std::int32_t i : movers) s.occ[s.robots[i].cell] = kNone;
-    for (std::int32_t i : movers) {
-      Robot& r = s.robots[i];
-      const Cell from = r.cell;
-      r.cell = r.route[++r.pos];
-      s.occ[r.cell] = i;
-      on_moved(s, i, from);
-      advance_demand(s, i);
-    }
-    s.stats.moves += static_cast<std::int64_t>(movers.size());
-    for (std::int32_t i = 0; i < n; ++i) {
-      Robot& r = s.robots[i];
-      if (r.phase != Phase::kMoving) continue;
-      r.path.push_back(r.cell);
-      if (static_cast<std::size_t>(r.pos) + 1 == r.route.size()) {
-        arrive(s, i);
-        if (r.phase == Phase::kGone) vanishing.push_back(i);
-      }
-    }
+    sort_moves(s, movers);
+    advance(s, movers, vanishing);
     watchdog.observe(s, !movers.empty());
   }
   s.stats.steps = s.t;
