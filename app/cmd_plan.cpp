@@ -31,6 +31,7 @@ struct PlanArgs {
   std::uint64_t seed = 1;
   std::string at_goal = "stay";
   std::string finisher = "search";
+  std::string continue_search = "on";
   std::string last_search = "on";
   std::string staging = "on";
   std::string hold_in_place = "on";
@@ -80,6 +81,7 @@ int run_plan(PlanArgs& args) {
   }
   args.options.variant = *parse_variant(args.at_goal);
   args.options.finish_with_search = args.finisher == "search";
+  args.options.continue_search = args.continue_search == "on";
   args.options.last_search = args.last_search == "on";
   args.options.stage = args.staging == "on";
   args.options.staging.hold_in_place = args.hold_in_place != "off";
@@ -101,8 +103,11 @@ int run_plan(PlanArgs& args) {
       "prioritized={} parking={} improve={} tail={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
-      m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots", to_string(m.finisher.status),
-                                    m.finisher.from_step, m.finisher.unfinished)
+      m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots{}", to_string(m.finisher.status),
+                                    m.finisher.from_step, m.finisher.unfinished,
+                                    m.continued_search.used
+                                        ? fmt::format("+continued:{}", to_string(m.continued_search.status))
+                                        : std::string())
                       : std::string("unused"),
       m.staging.used ? std::string(to_string(m.staging.status)) : std::string("unused"),
       m.prioritized.used ? fmt::format("{}:{}_orders", to_string(m.prioritized.status), m.prioritized.orders)
@@ -216,6 +221,97 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
   return {time, iterations};
 }
 
+// The configuration searches: the finishing search, the attempts, the last searches.
+void add_search_options(CLI::App& cmd, PlanArgs& args) {
+  cmd.add_option("--finisher", args.finisher,
+                 "what continues a run the scheduler's watchdog stopped: search (LaCAM) or none")
+      ->check(CLI::IsMember({"search", "none"}))
+      ->capture_default_str();
+  cmd.add_option("--handover-steps", args.options.handover_steps,
+                 "with the search on: steps without a robot finishing before the scheduler stops "
+                 "(0: its own bound, 8 x (width + height) + 512)")
+      ->check(CLI::Range(0, 1'000'000'000))
+      ->capture_default_str();
+  cmd.add_option("--attempts", args.options.attempts,
+                 "stay: attempts before giving up, 1 to 7: the scheduler, staging through holding cells, "
+                 "prioritized planning, three scheduler runs with one setting changed each, then safe "
+                 "parking from the start")
+      ->check(CLI::Range(1, 7))
+      ->capture_default_str();
+  cmd.add_option("--search-nodes", args.options.lacam.max_nodes,
+                 "configurations the search may keep before it gives up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--last-search", args.last_search,
+                 "when every attempt ends unsolved: the search from the starts with the time left, "
+                 "bounded by memory instead of --search-nodes")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--last-search-mb", args.options.last_search_memory_mb,
+                 "memory bound of that search, MB (the finishing searches keep about 512 MB)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
+      ->capture_default_str();
+  cmd.add_option("--continue-search", args.continue_search,
+                 "when the search from the starts does not solve either: the best attempt's search goes "
+                 "on from where it gave up, with the time left, bounded by memory instead of "
+                 "--search-nodes")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+}
+
+// stay: staging through holding cells and prioritized planning.
+void add_staging_options(CLI::App& cmd, PlanArgs& args) {
+  cmd.add_option(
+         "--staging", args.staging,
+         "stay: the attempt that plans starts -> holding cells in the open areas and goals -> holding "
+         "cells on the reversed graph, then joins the two")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--prioritized", args.prioritized,
+                 "stay: the attempt that plans one robot at a time around the ones before it, moving "
+                 "a robot that finds no path to a random earlier place in the order")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--prioritized-states", args.options.prioritized.max_expansions,
+                 "states that attempt's searches may expand in all before it gives up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--staging-takeover", args.options.staging.search_unfinished,
+                 "stay: robots the first scheduler run may leave for its finishing search; with more, "
+                 "staging takes over at once when the holding cells fit every robot (0: the search "
+                 "always runs)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--staging-first", args.options.staging.first_density,
+                 "stay: robots per free cell from which staging runs before the scheduler, when the "
+                 "holding cells fit every robot (0: never first)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd.add_option("--staging-first-crossings", args.options.staging.first_crossings,
+                 "stay: staging also runs first, when the holding cells fit every robot, from this "
+                 "many other robots' goals expected on a robot's way (robots per free cell times the "
+                 "mean Manhattan distance from start to goal; 0: no such rule)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--staging-first-crossings-from", args.options.staging.first_crossings_from,
+                 "stay: the fleet size from which --staging-first-crossings applies")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--hold-in-place", args.hold_in_place,
+                 "stay: when the holding cells are too few, robots hold their own goal, a spare cell "
+                 "or their start in staging where blocking it cuts no way the plan needs (then staging "
+                 "goes first in a dense fleet only from 2,000 robots); first: at any size")
+      ->check(CLI::IsMember({"on", "off", "first"}))
+      ->capture_default_str();
+  cmd.add_option("--staging-wide-period", args.options.staging.wide_period,
+                 "stay: when the holding cells are too few, a street column in every this many "
+                 "instead of every 3 is tried too (0: not)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void add_plan_command(CLI::App& app, Runner& run) {
@@ -252,83 +348,8 @@ void add_plan_command(CLI::App& app, Runner& run) {
       ->check(finite_number())
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--finisher", args->finisher,
-                  "what continues a run the scheduler's watchdog stopped: search (LaCAM) or none")
-      ->check(CLI::IsMember({"search", "none"}))
-      ->capture_default_str();
-  cmd->add_option("--handover-steps", args->options.handover_steps,
-                  "with the search on: steps without a robot finishing before the scheduler stops "
-                  "(0: its own bound, 8 x (width + height) + 512)")
-      ->check(CLI::Range(0, 1'000'000'000))
-      ->capture_default_str();
-  cmd->add_option("--attempts", args->options.attempts,
-                  "stay: attempts before giving up, 1 to 7: the scheduler, staging through holding cells, "
-                  "prioritized planning, three scheduler runs with one setting changed each, then safe "
-                  "parking from the start")
-      ->check(CLI::Range(1, 7))
-      ->capture_default_str();
-  cmd->add_option("--search-nodes", args->options.lacam.max_nodes,
-                  "configurations the search may keep before it gives up")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
-      ->capture_default_str();
-  cmd->add_option("--last-search", args->last_search,
-                  "when every attempt ends unsolved: the search from the starts with the time left, "
-                  "bounded by memory instead of --search-nodes")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--last-search-mb", args->options.last_search_memory_mb,
-                  "memory bound of that search, MB (the finishing searches keep about 512 MB)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
-      ->capture_default_str();
-  cmd->add_option(
-         "--staging", args->staging,
-         "stay: the attempt that plans starts -> holding cells in the open areas and goals -> holding "
-         "cells on the reversed graph, then joins the two")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--prioritized", args->prioritized,
-                  "stay: the attempt that plans one robot at a time around the ones before it, moving "
-                  "a robot that finds no path to a random earlier place in the order")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--prioritized-states", args->options.prioritized.max_expansions,
-                  "states that attempt's searches may expand in all before it gives up")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
-      ->capture_default_str();
-  cmd->add_option("--staging-takeover", args->options.staging.search_unfinished,
-                  "stay: robots the first scheduler run may leave for its finishing search; with more, "
-                  "staging takes over at once when the holding cells fit every robot (0: the search "
-                  "always runs)")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
-      ->capture_default_str();
-  cmd->add_option("--staging-first", args->options.staging.first_density,
-                  "stay: robots per free cell from which staging runs before the scheduler, when the "
-                  "holding cells fit every robot (0: never first)")
-      ->check(finite_number())
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  cmd->add_option("--staging-first-crossings", args->options.staging.first_crossings,
-                  "stay: staging also runs first, when the holding cells fit every robot, from this "
-                  "many other robots' goals expected on a robot's way (robots per free cell times the "
-                  "mean Manhattan distance from start to goal; 0: no such rule)")
-      ->check(finite_number())
-      ->check(CLI::Range(0.0, 1e9))
-      ->capture_default_str();
-  cmd->add_option("--staging-first-crossings-from", args->options.staging.first_crossings_from,
-                  "stay: the fleet size from which --staging-first-crossings applies")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
-      ->capture_default_str();
-  cmd->add_option("--hold-in-place", args->hold_in_place,
-                  "stay: when the holding cells are too few, robots hold their own goal, a spare cell "
-                  "or their start in staging where blocking it cuts no way the plan needs (then staging "
-                  "goes first in a dense fleet only from 2,000 robots); first: at any size")
-      ->check(CLI::IsMember({"on", "off", "first"}))
-      ->capture_default_str();
-  cmd->add_option("--staging-wide-period", args->options.staging.wide_period,
-                  "stay: when the holding cells are too few, a street column in every this many "
-                  "instead of every 3 is tried too (0: not)")
-      ->check(CLI::Range(0, 64))
-      ->capture_default_str();
+  add_search_options(*cmd, *args);
+  add_staging_options(*cmd, *args);
   const ImproveFlags improve = add_after_plan_options(*cmd, *args);
   cmd->add_option("-o,--output", args->text_out, "write the plan (lacam3 text format, stay only)");
   cmd->add_option("--json", args->json_out, "write the plan as JSON (paths, metrics, parameters)");

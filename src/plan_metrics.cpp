@@ -80,6 +80,59 @@ nlohmann::json tail_json(const TailReport& t) {
           {"ms", t.ms}};
 }
 
+nlohmann::json improve_json(const ImproveReport& im) {
+  return {{"used", im.used},
+          {"iterations", im.iterations},
+          {"accepted", im.accepted},
+          {"accepted_delayed", im.accepted_by[0]},
+          {"accepted_area", im.accepted_by[1]},
+          {"accepted_random", im.accepted_by[2]},
+          {"flowtime_before", im.flowtime_before},
+          {"flowtime_after", im.flowtime_after},
+          {"cut_short", im.cut_short},
+          {"replan",
+           {{"used", im.replan.used},
+            {"kept", im.replan.kept},
+            {"cut_short", im.replan.cut_short},
+            {"direct", im.replan.direct},
+            {"via_holding", im.replan.via_holding},
+            {"staged", im.replan.staged},
+            {"rounds", im.replan.rounds},
+            {"flowtime", im.replan.flowtime},
+            {"ms", im.replan.ms}}},
+          {"ms", im.ms},
+          {"trace", im.trace}};
+}
+
+nlohmann::json staging_json(const StagingReport& st) {
+  return {{"used", st.used},
+          {"status", std::string(to_string(st.status))},
+          {"holding_cells", st.holding_cells},
+          {"held_goals", st.held_goals},
+          {"held_starts", st.held_starts},
+          {"forward_steps", st.forward_steps},
+          {"backward_steps", st.backward_steps},
+          {"route_length", st.route_length},
+          {"compressed", st.compressed},
+          {"took_over_from", st.took_over_from},
+          {"goals_on_the_way", st.goals_on_the_way},
+          {"ms", st.ms}};
+}
+
+// A configuration search's report (the finishing search, its continuation, the search from
+// the starts).
+nlohmann::json finish_json(const FinishReport& f) {
+  return {{"used", f.used},
+          {"status", std::string(to_string(f.status))},
+          {"from_step", f.from_step},
+          {"steps", f.steps},
+          {"unfinished", f.unfinished},
+          {"stages", f.stages},
+          {"nodes", f.stats.nodes},
+          {"revisits", f.stats.revisits},
+          {"ms", f.ms}};
+}
+
 }  // namespace
 
 nlohmann::json metrics_to_json(const PlanMetrics& m) {
@@ -105,25 +158,11 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
     pq[q.name] = {{"count", q.count}, {"mean", q.mean}, {"median", q.median}, {"p5", q.p5}, {"p95", q.p95}};
   }
   j["path_quality"] = pq;
-  const FinishReport& f = m.finisher;
   j["attempts"] = m.attempts;
-  j["finisher"] = {{"used", f.used},
-                   {"attempt", f.attempt},
-                   {"status", std::string(to_string(f.status))},
-                   {"from_step", f.from_step},
-                   {"steps", f.steps},
-                   {"unfinished", f.unfinished},
-                   {"stages", f.stages},
-                   {"nodes", f.stats.nodes},
-                   {"revisits", f.stats.revisits},
-                   {"ms", f.ms}};
-  const FinishReport& l = m.last_search;
-  j["last_search"] = {{"used", l.used},
-                      {"status", std::string(to_string(l.status))},
-                      {"steps", l.steps},
-                      {"nodes", l.stats.nodes},
-                      {"revisits", l.stats.revisits},
-                      {"ms", l.ms}};
+  j["finisher"] = finish_json(m.finisher);
+  j["finisher"]["attempt"] = m.finisher.attempt;
+  j["continued_search"] = finish_json(m.continued_search);
+  j["last_search"] = finish_json(m.last_search);
   const ReorderReport& ro = m.reorder;
   j["reorder"] = {{"used", ro.used},
                   {"improved", ro.improved},
@@ -133,42 +172,9 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"flowtime_after", ro.flowtime_after},
                   {"cut_short", ro.cut_short},
                   {"ms", ro.ms}};
-  const ImproveReport& im = m.improve;
-  j["improve"] = {{"used", im.used},
-                  {"iterations", im.iterations},
-                  {"accepted", im.accepted},
-                  {"accepted_delayed", im.accepted_by[0]},
-                  {"accepted_area", im.accepted_by[1]},
-                  {"accepted_random", im.accepted_by[2]},
-                  {"flowtime_before", im.flowtime_before},
-                  {"flowtime_after", im.flowtime_after},
-                  {"cut_short", im.cut_short},
-                  {"replan",
-                   {{"used", im.replan.used},
-                    {"kept", im.replan.kept},
-                    {"cut_short", im.replan.cut_short},
-                    {"direct", im.replan.direct},
-                    {"via_holding", im.replan.via_holding},
-                    {"staged", im.replan.staged},
-                    {"rounds", im.replan.rounds},
-                    {"flowtime", im.replan.flowtime},
-                    {"ms", im.replan.ms}}},
-                  {"ms", im.ms},
-                  {"trace", im.trace}};
+  j["improve"] = improve_json(m.improve);
   j["tail"] = tail_json(m.tail);
-  const StagingReport& st = m.staging;
-  j["staging"] = {{"used", st.used},
-                  {"status", std::string(to_string(st.status))},
-                  {"holding_cells", st.holding_cells},
-                  {"held_goals", st.held_goals},
-                  {"held_starts", st.held_starts},
-                  {"forward_steps", st.forward_steps},
-                  {"backward_steps", st.backward_steps},
-                  {"route_length", st.route_length},
-                  {"compressed", st.compressed},
-                  {"took_over_from", st.took_over_from},
-                  {"goals_on_the_way", st.goals_on_the_way},
-                  {"ms", st.ms}};
+  j["staging"] = staging_json(m.staging);
   const PrioritizedReport& pr = m.prioritized;
   j["prioritized"] = {{"used", pr.used},
                       {"status", std::string(to_string(pr.status))},
@@ -214,6 +220,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
           {"search_time_share", o.search_time_share},
+          {"continue_search", o.continue_search},
           {"last_search", o.last_search},
           {"last_search_memory_mb", o.last_search_memory_mb},
           {"staging", o.stage},

@@ -283,6 +283,165 @@ struct DirectRoutes {
   std::vector<std::vector<Cell>> raw, refined;
 };
 
+// When staging runs, and its holding cells and their assignment (made when first needed, so
+// that a run the first attempt solves never makes them).
+class StagingChoice {
+ public:
+  StagingChoice(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                const Termination& stop, int attempts)
+      : graph_(graph), inst_(inst), options_(options), stop_(stop), attempts_(attempts) {}
+
+  struct Holding {
+    std::vector<Cell> cells, assigned;
+    bool regular = false;  // the period lattice alone has a cell for every robot
+  };
+  const Holding& holding() {
+    if (!holding_) {
+      const StagingOptions& so = options_.staging;
+      Holding h;
+      h.cells = holding_cells(graph_, so.period);
+      h.regular = h.cells.size() >= inst_.size();
+      if (!h.regular && so.wide_period > so.period) {
+        std::vector<Cell> wide = holding_cells(graph_, so.period, so.wide_period);
+        if (wide.size() > h.cells.size()) h.cells = std::move(wide);
+      }
+      h.assigned = assign_holding(graph_, h.cells, inst_, stop_, so.hold_in_place);
+      holding_ = std::move(h);
+    }
+    return *holding_;
+  }
+  // Staging can plan every robot: it is on, an attempt, and has a cell for each.
+  bool fits() { return stay() && attempts_ > 1 && options_.stage && !holding().assigned.empty(); }
+  // Staging on the regular lattice alone, or beyond it in a big fleet
+  // (StagingOptions::first_beyond_lattice_from).
+  bool lattice_fits() {
+    const std::size_t beyond_from = options_.staging.first_beyond_lattice_from;
+    return fits() && (holding().regular || (beyond_from > 0 && inst_.size() >= beyond_from));
+  }
+  // Staging goes first in a dense fleet, or where robots pass many goals on their way; the
+  // latter figure goes to the report.
+  bool first(StagingReport& report) {
+    const double density = static_cast<double>(inst_.size()) /
+                           static_cast<double>(std::max<std::size_t>(1, graph_.grid().free_count()));
+    report.goals_on_the_way = stay() ? goals_on_the_way(graph_.grid(), inst_, density) : 0;
+    const StagingOptions& so = options_.staging;
+    return (dense_enough(so.first_density, density) ||
+            (inst_.size() >= so.first_crossings_from &&
+             dense_enough(so.first_crossings, report.goals_on_the_way))) &&
+           lattice_fits();
+  }
+
+ private:
+  bool stay() const { return options_.variant == Variant::kStay; }
+
+  const RoutingGraph& graph_;
+  const Instance& inst_;
+  const PlanOptions& options_;
+  const Termination& stop_;
+  int attempts_;
+  std::optional<Holding> holding_;
+};
+
+// What one attempt's run needs besides its kind and options.
+struct AttemptContext {
+  lacam::Store& store;
+  const RoutingGraph& graph;
+  const Instance& inst;
+  const PlanOptions& options;  // the run's, not the attempt's
+  const Termination& stop;
+  Clock::time_point clock_start;
+  DirectRoutes& routes;
+  StagingChoice& staging;
+  PlanResult& res;
+  std::vector<std::vector<Cell>>& first_half;
+};
+
+// One attempt of `kind` with its options `a`; the k-th of `attempts`.
+ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a, int k, int attempts,
+                           FinishReport& report) {
+  PlanMetrics& m = c.res.metrics;
+  switch (kind) {
+    case Attempt::kParking:
+      return park_and_finish(c.store, c.graph, c.inst, a, c.stop, m.parking, report);
+    case Attempt::kPrioritized:
+      return prioritize(c.graph, c.inst, a, c.stop, m.prioritized);
+    case Attempt::kStaging: {
+      const bool replan = c.options.improve && c.options.improvement.replan_first_half;
+      return stage_and_plan(c.graph, c.inst, c.staging.holding().cells, c.staging.holding().assigned, a,
+                            c.clock_start, c.stop, m.staging, replan ? &c.first_half : nullptr);
+    }
+    default:
+      break;
+  }
+  // The first scheduler run hands a heavily unfinished end to staging, the next attempt,
+  // instead of a finishing search that would fail (StagingOptions::search_unfinished).
+  const std::size_t hand_over_above = c.options.staging.search_unfinished;
+  const std::function<bool(std::size_t)> staging_takes_over = [&](std::size_t unfinished) {
+    if (hand_over_above == 0 || unfinished <= hand_over_above || !c.staging.lattice_fits()) return false;
+    m.staging.took_over_from = unfinished;
+    return true;
+  };
+  const bool stay = c.options.variant == Variant::kStay;
+  return schedule_and_finish(c.store, c.graph, c.inst, a, c.stop,
+                             a.avoid_goals && stay ? c.routes.refined : c.routes.raw, report,
+                             k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
+                             k + 1 < attempts ? c.options.search_time_share : 1.0);
+}
+
+// The best attempt's finishing search gave up: it goes on from the longer prefix it left, with
+// the time left, bounded by the finishing searches' memory bound instead of their node count
+// (PlanOptions::continue_search).
+void continue_finishing(AttemptContext& c, ScheduleResult& best) {
+  FinishReport& report = c.res.metrics.continued_search;
+  LacamOptions lo = search_options(c.options);
+  lo.max_nodes = std::numeric_limits<std::size_t>::max();
+  report = finish_with_lacam_in(c.store, c.graph, c.inst.goals, best.solution.paths, lo, c.stop);
+  if (!report.used) return;
+  const std::size_t left = read_finish(c.inst, c.options.variant, best.solution.paths, best.finish);
+  if (report.status == PlanStatus::kSolved) {
+    best.status = PlanStatus::kSolved;
+    best.message.clear();
+    return;
+  }
+  best.message += fmt::format(
+      "; the finishing search, gone on from step {} bounded by {} MB, ran {} stages, {} nodes, and ended {} "
+      "with {} robots unfinished",
+      report.from_step, lo.max_memory_mb, report.stages, report.stats.nodes, to_string(report.status), left);
+  if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
+}
+
+// After the attempts, when none solved: the search from the starts, then the best attempt's
+// finishing search gone on; and the status when the time ran out. The best attempt may have
+// stopped for want of progress, but the run stopped because the time ran out (in a later
+// attempt, or before the rest could run): the status says so, and the best partial plan stays.
+void end_attempts(AttemptContext& c, bool out_of_time, ScheduleResult& best) {
+  const bool searches = c.options.finish_with_search;
+  // (After a search from the starts that ended on its node bound, too.)
+  if (searches && best.status == PlanStatus::kNoProgress && c.options.last_search) {
+    if (c.stop.time_up()) {
+      out_of_time = true;
+    } else {
+      search_last(c.store, c.graph, c.inst, c.options, c.stop, best, c.res.metrics.last_search);
+    }
+  }
+  // Second: where the search from the starts solves, its plans are shorter (roughened stress
+  // seeds 574, 1978: makespans 116 and 142 against 365 and 241).
+  const FinishReport& finisher = c.res.metrics.finisher;
+  if (searches && best.status == PlanStatus::kNoProgress && c.options.continue_search && finisher.used &&
+      finisher.status == PlanStatus::kNoProgress) {
+    if (c.stop.time_up()) {
+      out_of_time = true;
+    } else {
+      continue_finishing(c, best);
+    }
+  }
+  if (out_of_time && best.status == PlanStatus::kNoProgress) {
+    best.status = PlanStatus::kTimeLimit;
+    best.message = fmt::format("time_limit: {} s passed during the attempts; the best of them ended {}",
+                               c.options.time_limit_s, best.message);
+  }
+}
+
 // Everything solve() does between the routes and the metrics: the attempts in order, then
 // the last search. `res` gets the reports; the best result comes back.
 // A staged plan's first half goes to `first_half` when the improvement phase will replan from it.
@@ -293,58 +452,13 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   const bool stay = options.variant == Variant::kStay;
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
-  // Staging's holding cells and their assignment, made when first needed; `regular`: the
-  // period lattice alone has a cell for every robot.
-  struct Holding {
-    std::vector<Cell> cells, assigned;
-    bool regular = false;
-  };
-  std::optional<Holding> holding;
-  auto holding_once = [&]() -> const Holding& {
-    if (!holding) {
-      const StagingOptions& so = options.staging;
-      Holding h;
-      h.cells = holding_cells(graph, so.period);
-      h.regular = h.cells.size() >= inst.size();
-      if (!h.regular && so.wide_period > so.period) {
-        std::vector<Cell> wide = holding_cells(graph, so.period, so.wide_period);
-        if (wide.size() > h.cells.size()) h.cells = std::move(wide);
-      }
-      h.assigned = assign_holding(graph, h.cells, inst, stop, so.hold_in_place);
-      holding = std::move(h);
-    }
-    return *holding;
-  };
-  // Staging can plan every robot: it is on, an attempt, and has a cell for each.
-  const auto staging_fits = [&] {
-    return stay && attempts > 1 && options.stage && !holding_once().assigned.empty();
-  };
-  const double density = static_cast<double>(inst.size()) /
-                         static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
-  // Staging on the regular lattice alone, or beyond it in a big fleet
-  // (StagingOptions::first_beyond_lattice_from).
-  const std::size_t beyond_from = options.staging.first_beyond_lattice_from;
-  const auto lattice_fits = [&] {
-    return staging_fits() && (holding_once().regular || (beyond_from > 0 && inst.size() >= beyond_from));
-  };
-  res.metrics.staging.goals_on_the_way = stay ? goals_on_the_way(graph.grid(), inst, density) : 0;
-  const bool stage_first =
-      (dense_enough(options.staging.first_density, density) ||
-       (inst.size() >= options.staging.first_crossings_from &&
-        dense_enough(options.staging.first_crossings, res.metrics.staging.goals_on_the_way))) &&
-      lattice_fits();
+  StagingChoice staging(graph, inst, options, stop, attempts);
+  const bool stage_first = staging.first(res.metrics.staging);
   std::array<Attempt, kAttemptOrder.size()> order = kAttemptOrder;
   if (stage_first) std::swap(order[0], order[1]);
-  // The first scheduler run hands a heavily unfinished end to staging, the next attempt,
-  // instead of a finishing search that would fail (StagingOptions::search_unfinished).
-  const std::size_t hand_over_above = options.staging.search_unfinished;
-  const std::function<bool(std::size_t)> staging_takes_over = [&](std::size_t unfinished) {
-    if (hand_over_above == 0 || unfinished <= hand_over_above || !lattice_fits()) return false;
-    res.metrics.staging.took_over_from = unfinished;
-    return true;
-  };
+  lacam::Store store;  // every search of this solve() reuses its blocks
+  AttemptContext context{store, graph, inst, options, stop, clock_start, routes, staging, res, first_half};
   ScheduleResult best;
-  lacam::Store store;        // every search of this solve() reuses its blocks
   bool out_of_time = false;  // attempts (or the last search) left untried at the deadline
   for (int k = 0; k < attempts; ++k) {
     if (k > 0 && stop.time_up()) {
@@ -355,11 +469,10 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
     // shorter (stress seeds 1-2,000: staged before it, 25 of 1,011 stay runs longer, median
     // 2.6x). Decided here, when the second attempt is due, so that a run the first attempt
     // solves never makes the holding cells.
-    if (k == 1 && !stage_first && staging_fits() && !lattice_fits()) std::swap(order[1], order[2]);
+    if (k == 1 && !stage_first && staging.fits() && !staging.lattice_fits()) std::swap(order[1], order[2]);
     const Attempt kind = order[static_cast<std::size_t>(k)];
     const std::optional<PlanOptions> changed = attempt_options(options, kind);
     if (!changed) continue;
-    const PlanOptions& a = *changed;
     const bool routed_attempt =
         kind != Attempt::kParking && kind != Attempt::kStaging && kind != Attempt::kPrioritized;
     if (routed_attempt && !route()) {
@@ -368,17 +481,7 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       break;
     }
     FinishReport report;
-    ScheduleResult sched =
-        kind == Attempt::kParking ? park_and_finish(store, graph, inst, a, stop, res.metrics.parking, report)
-        : kind == Attempt::kPrioritized ? prioritize(graph, inst, a, stop, res.metrics.prioritized)
-        : kind == Attempt::kStaging
-            ? stage_and_plan(graph, inst, holding_once().cells, holding_once().assigned, a, clock_start, stop,
-                             res.metrics.staging,
-                             options.improve && options.improvement.replan_first_half ? &first_half : nullptr)
-            : schedule_and_finish(store, graph, inst, a, stop,
-                                  a.avoid_goals && stay ? routes.refined : routes.raw, report,
-                                  k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
-                                  k + 1 < attempts ? options.search_time_share : 1.0);
+    ScheduleResult sched = run_attempt(context, kind, *changed, k, attempts, report);
     report.attempt = k;
     ++res.metrics.attempts;
     out_of_time |= sched.status == PlanStatus::kTimeLimit;  // kept below or not
@@ -392,22 +495,7 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       break;
     }
   }
-  // (After a search from the starts that ended on its node bound, too.)
-  if (best.status == PlanStatus::kNoProgress && options.finish_with_search && options.last_search) {
-    if (stop.time_up()) {
-      out_of_time = true;
-    } else {
-      search_last(store, graph, inst, options, stop, best, res.metrics.last_search);
-    }
-  }
-  // The best attempt may have stopped for want of progress, but the run stopped because the
-  // time ran out (in a later attempt, or before the rest could run): the status says so, and
-  // the best partial plan stays.
-  if (out_of_time && best.status == PlanStatus::kNoProgress) {
-    best.status = PlanStatus::kTimeLimit;
-    best.message = fmt::format("time_limit: {} s passed during the attempts; the best of them ended {}",
-                               options.time_limit_s, best.message);
-  }
+  end_attempts(context, out_of_time, best);
   return best;
 }
 

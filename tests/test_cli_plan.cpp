@@ -114,6 +114,35 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-threads 0").code, 2);
 }
 
+// Roughened stress seed 4797: every attempt and the search from the starts (here bounded by
+// 64 MB) leave it, the best attempt's finishing search gone on past its node bound solves it;
+// the summary line and the JSON say so, and the plan validates.
+TEST(CliPlan, ContinuedSearchIsRecordedAndItsPlanValidates) {
+  test::TempDir dir("plan-continued");
+  const std::string map = kData + "/stress-4797.map", scen = kData + "/stress-4797.scen";
+  const std::string txt = dir.path("p.txt"), js = dir.path("p.json");
+  const auto r = test::run_cli(
+      "plan --map " + map + " --scen " + scen + " -N 36 --last-search-mb 64 -o " + txt + " --json " + js,
+      120);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("+continued:solved "), std::string::npos) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["params"]["continue_search"].get<bool>());
+  const auto& c = j["metrics"]["continued_search"];
+  EXPECT_TRUE(c["used"].get<bool>());
+  EXPECT_EQ(c["status"].get<std::string>(), "solved");
+  EXPECT_TRUE(j["metrics"]["last_search"]["used"].get<bool>());
+  EXPECT_EQ(j["metrics"]["last_search"]["status"].get<std::string>(), "no_progress");
+  const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 36 --solution " + txt);
+  EXPECT_EQ(v.code, 0) << v.output;
+
+  const auto off = test::run_cli(
+      "plan --map " + map + " --scen " + scen + " -N 36 --continue-search off --last-search off", 120);
+  EXPECT_EQ(off.code, 1) << off.output;
+  EXPECT_EQ(off.output.find("+continued"), std::string::npos) << off.output;
+}
+
 // Stress seed 420: the other attempts leave it, prioritized planning solves it; the summary
 // line and the JSON say so, and the text plan validates.
 TEST(CliPlan, PrioritizedPlanningIsRecordedAndItsPlanValidates) {
@@ -132,9 +161,10 @@ TEST(CliPlan, PrioritizedPlanningIsRecordedAndItsPlanValidates) {
   const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 21 --solution " + txt);
   EXPECT_EQ(v.code, 0) << v.output;
 
-  const auto off = test::run_cli(
-      "plan --map " + map + " --scen " + scen + " -N 21 --prioritized off --attempts 3 --last-search off",
-      120);
+  const auto off =
+      test::run_cli("plan --map " + map + " --scen " + scen +
+                        " -N 21 --prioritized off --attempts 3 --continue-search off --last-search off",
+                    120);
   EXPECT_EQ(off.code, 1) << off.output;
   EXPECT_NE(off.output.find(" prioritized=unused"), std::string::npos) << off.output;
   EXPECT_EQ(test::run_cli("plan --map " + map + " --scen " + scen + " -N 21 --prioritized maybe").code, 2);

@@ -162,6 +162,38 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   EXPECT_LT(tiny.metrics.last_search.stats.nodes, res.metrics.last_search.stats.nodes);
 }
 
+// Roughened stress seed 4797 (tests/data/stress-4797.*): 36 robots, 19.7% of the free cells of
+// a 63x7 map whose two long one-way lanes are joined by narrow pockets. Every attempt ends
+// unsolved, and so does the search from the starts (1.8 million configurations in 1 GB); the
+// best attempt's finishing search stops on its node bound with one robot short, and gone on
+// past it, bounded by memory, it brings that robot home.
+TEST(Planner, FinishingSearchGoesOnPastItsNodeBound) {
+  const auto [inst, bg] = testutil::data_instance("stress-4797.map", "stress-4797.scen", 36);
+  PlanOptions opt;
+  opt.time_limit_s = 120;
+  opt.last_search = false;
+  opt.continue_search = false;
+  const PlanResult without = solve(bg, inst, opt);
+  ASSERT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
+  EXPECT_TRUE(without.metrics.finisher.used);
+  EXPECT_EQ(without.metrics.finisher.status, PlanStatus::kNoProgress);
+  EXPECT_FALSE(without.metrics.continued_search.used);
+  EXPECT_NEAR(without.metrics.success_rate, 35.0 / 36, 1e-9);
+
+  opt.continue_search = true;
+  const PlanResult res = solve(bg, inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  expect_valid(bg, inst, res);
+  const FinishReport& c = res.metrics.continued_search;
+  EXPECT_TRUE(c.used);
+  EXPECT_EQ(c.status, PlanStatus::kSolved);
+  EXPECT_EQ(c.unfinished, 1u);
+  EXPECT_GT(c.stats.nodes, opt.lacam.max_nodes);
+  // It starts where the stages that succeeded left the plan.
+  EXPECT_GT(c.from_step, without.metrics.finisher.from_step);
+  EXPECT_FALSE(res.metrics.last_search.used);
+}
+
 TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {
   // The same seed as above: with PIBT's swap rule the search that finishes the scheduler's run
   // solves it, within its node bound and the automatic step limit; no last search is needed.

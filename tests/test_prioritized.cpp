@@ -132,11 +132,24 @@ TEST(Prioritized, IsTheAttemptThatSolvesStressSeed420) {
 
   opt.prioritize = false;
   opt.last_search = false;
+  opt.continue_search = false;
   opt.parking_tries = 1;
   const PlanResult off = solve(bg, inst, opt);
   EXPECT_NE(off.status, PlanStatus::kSolved);
   EXPECT_FALSE(off.metrics.prioritized.used);
   EXPECT_TRUE(off.metrics.parking.used);
+  EXPECT_FALSE(off.metrics.continued_search.used);
+
+  // Without prioritized planning and the search from the starts, the best attempt's finishing
+  // search gone on past its node bound solves the seed, with a far longer plan.
+  opt.continue_search = true;
+  const PlanResult on = solve(bg, inst, opt);
+  ASSERT_EQ(on.status, PlanStatus::kSolved) << on.message;
+  testutil::expect_valid_plan(bg.graph, inst, on.solution);
+  EXPECT_TRUE(on.metrics.continued_search.used);
+  EXPECT_EQ(on.metrics.continued_search.status, PlanStatus::kSolved);
+  EXPECT_GT(on.metrics.continued_search.stats.nodes, opt.lacam.max_nodes);
+  EXPECT_GT(on.metrics.makespan, res.metrics.makespan);
 }
 
 }  // namespace

@@ -84,6 +84,12 @@ struct PlanOptions {
   // the 50 stress seeds of 2,000 that 512 MB left unsolved, 1024 MB solves 149, 471 and 722
   // within the 10 s limit (722: 3.6 s, 1.36M configurations, just past 512 MB).
   std::size_t last_search_memory_mb = 1024;
+  // After the search from the starts, when it does not solve either: the best attempt's finishing search, if
+  // it gave up (on lacam.max_nodes or its share of the time), goes on from where it stopped with the time
+  // left, bounded by lacam.max_memory_mb instead of the node count (roughened stress seed 4797, 36 robots on
+  // a 63x7 map: 20,000 configurations leave one robot short, 50,000 solve it). Second, because where the
+  // search from the starts solves, its plans are shorter.
+  bool continue_search = true;
   // stay: replay the plan once more at the end, letting a robot that is ready pass a cell ahead
   // of one that has yet to come (plan_reordering.hpp); kept when the flowtime drops. Off by
   // default: on warehouse-10-20-10-2-1, N = 1000, random-1 it takes flowtime from 178,329 to
@@ -146,6 +152,7 @@ struct PlanMetrics {
   StagingReport staging;          // staging through holding cells, when the attempts came to it
   PrioritizedReport prioritized;  // prioritized planning, when the attempts came to it
   ParkingReport parking;          // safe parking, when the attempts came to it
+  FinishReport continued_search;  // the finishing search gone on after every attempt
   FinishReport last_search;       // the search from the starts after every attempt (from_step 0)
   ReorderReport reorder;          // the reordering pass at the end (PlanOptions::reorder)
   ImproveReport improve;          // the improvement phase after it (PlanOptions::improve)
