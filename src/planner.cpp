@@ -86,31 +86,40 @@ void search_last(lacam::Store& store, const RoutingGraph& graph, const Instance&
   if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
 }
 
-// LaCAM from where the scheduler stopped, with `share` of the time left; on success the run is
-// solved and the finish steps are read off the joined paths (stay: the last arrival; vanish:
-// the step on the goal). A search that used up its share gave up (no_progress): the attempts
-// after it have the rest.
-void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
-                      const PlanOptions& options, const Termination& stop, ScheduleResult& sched,
-                      FinishReport& report, double share = 1) {
-  report = finish_with_lacam_in(store, graph, inst.goals, sched.solution.paths, search_options(options),
-                                stop.share_of_left(share));
+// LaCAM from the configuration at the end of `sched`'s paths with `lo`, bounded by `bound`
+// (the run's `stop` or a share of its time left); `what` names it in the message. On success
+// the run is solved and the finish steps are read off the joined paths (stay: the last
+// arrival; vanish: the step on the goal). A search that used up its share gave up
+// (no_progress): the attempts after it have the rest.
+void search_on(lacam::Store& store, const RoutingGraph& graph, const Instance& inst, const LacamOptions& lo,
+               const Termination& stop, const Termination& bound, const char* what, ScheduleResult& sched,
+               FinishReport& report) {
+  report = finish_with_lacam_in(store, graph, inst.goals, sched.solution.paths, lo, bound);
   const bool out_of_share = report.status == PlanStatus::kTimeLimit && !stop.time_up();
   if (out_of_share) report.status = PlanStatus::kNoProgress;
   if (!report.used) return;
   // A failed search still leaves a longer valid prefix: finish steps from the joined paths.
-  const std::size_t left = read_finish(inst, options.variant, sched.solution.paths, sched.finish);
+  const std::size_t left = read_finish(inst, lo.variant, sched.solution.paths, sched.finish);
   if (report.status == PlanStatus::kSolved) {
     sched.status = PlanStatus::kSolved;
     sched.message.clear();
     return;
   }
   sched.message += fmt::format(
-      "; the configuration search from step {} ({} robots unfinished) ran "
+      "; {} from step {} ({} robots unfinished) ran "
       "{} stages, {} nodes, and ended {}{} with {} robots unfinished",
-      report.from_step, report.unfinished, report.stages, report.stats.nodes, to_string(report.status),
+      what, report.from_step, report.unfinished, report.stages, report.stats.nodes, to_string(report.status),
       out_of_share ? " at its share of the time left" : "", left);
   if (report.status == PlanStatus::kTimeLimit) sched.status = PlanStatus::kTimeLimit;
+}
+
+// The finishing search of an attempt, from where the scheduler (or safe parking) stopped, with
+// `share` of the time left.
+void finish_by_search(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
+                      const PlanOptions& options, const Termination& stop, ScheduleResult& sched,
+                      FinishReport& report, double share = 1) {
+  search_on(store, graph, inst, search_options(options), stop, stop.share_of_left(share),
+            "the configuration search", sched, report);
 }
 
 // The attempts of a stay run, in order. The scheduler re-runs with one setting changed: its
@@ -392,22 +401,10 @@ ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a
 // the time left, bounded by the finishing searches' memory bound instead of their node count
 // (PlanOptions::continue_search).
 void continue_finishing(AttemptContext& c, ScheduleResult& best) {
-  FinishReport& report = c.res.metrics.continued_search;
   LacamOptions lo = search_options(c.options);
   lo.max_nodes = std::numeric_limits<std::size_t>::max();
-  report = finish_with_lacam_in(c.store, c.graph, c.inst.goals, best.solution.paths, lo, c.stop);
-  if (!report.used) return;
-  const std::size_t left = read_finish(c.inst, c.options.variant, best.solution.paths, best.finish);
-  if (report.status == PlanStatus::kSolved) {
-    best.status = PlanStatus::kSolved;
-    best.message.clear();
-    return;
-  }
-  best.message += fmt::format(
-      "; the finishing search, gone on from step {} bounded by {} MB, ran {} stages, {} nodes, and ended {} "
-      "with {} robots unfinished",
-      report.from_step, lo.max_memory_mb, report.stages, report.stats.nodes, to_string(report.status), left);
-  if (report.status == PlanStatus::kTimeLimit) best.status = PlanStatus::kTimeLimit;
+  search_on(c.store, c.graph, c.inst, lo, c.stop, c.stop, "the finishing search gone on past its node bound",
+            best, c.res.metrics.continued_search);
 }
 
 // After the attempts, when none solved: the search from the starts, then the best attempt's
