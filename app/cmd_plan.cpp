@@ -185,6 +185,10 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
                  "robots replanned together in one step of --improve")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
       ->capture_default_str();
+  cmd.add_option("--improve-max-expansions", args.options.improvement.max_expansions,
+                 "states one robot's search in --improve may expand before it gives up")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
+      ->capture_default_str();
   cmd.add_option("--improve-seed", args.options.improvement.seed, "seed of --improve's random choices")
       ->check(unsigned_integer())
       ->capture_default_str();

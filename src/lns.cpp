@@ -60,9 +60,12 @@ std::vector<std::vector<Cell>> Lns::paths() const { return cell_paths(moves_, pa
 bool Lns::iterate(ImproveReport& report) {
   Choice choice;
   std::vector<std::int32_t> group = choose(choice, nullptr);
-  const std::int64_t gain = replan(group, nullptr, choice.shorter_only);
+  const std::int64_t gain = replan(group, nullptr, choice.shorter_only, true, expansions_for(choice));
   learn(choice, gain, group.size(), last_expanded_);
-  if (gain > 0) ++report.accepted_by[choice.rule];
+  if (gain > 0) {
+    ++report.accepted_by[choice.rule];
+    report.accepted_small_cap += choice.small_cap;
+  }
   return gain > 0;
 }
 
@@ -72,6 +75,7 @@ std::vector<std::int32_t> Lns::choose(Choice& choice, std::vector<std::uint8_t>*
   std::vector<std::int32_t> group = neighbourhood(choice.rule);
   if (group.size() < 2) group = random_group();
   choice.shorter_only = rng_.uniform() * (mode_weights_[0] + mode_weights_[1]) < mode_weights_[0];
+  choice.small_cap = rng_.uniform() * (cap_weights_[0] + cap_weights_[1]) >= cap_weights_[0];
   if (taken != nullptr) {
     for (std::int32_t r : group) (*taken)[static_cast<std::size_t>(r)] = 1;
   }
@@ -86,8 +90,14 @@ void Lns::learn(const Choice& choice, std::int64_t gain, std::size_t group_size,
   };
   follow(weights_[choice.rule], static_cast<double>(gain) / static_cast<double>(group_size));
   // Gain per thousand states: the states are the cost (and, unlike time, the same on any host).
-  follow(mode_weights_[choice.shorter_only ? 0 : 1],
-         1000.0 * static_cast<double>(gain) / static_cast<double>(expanded + 100));
+  const double per_state = 1000.0 * static_cast<double>(gain) / static_cast<double>(expanded + 100);
+  follow(mode_weights_[choice.shorter_only ? 0 : 1], per_state);
+  follow(cap_weights_[choice.small_cap ? 1 : 0], per_state);
+}
+
+std::size_t Lns::expansions_for(const Choice& choice) const {
+  return choice.small_cap ? std::max<std::size_t>(1, options_.max_expansions * 2 / 5)
+                          : options_.max_expansions;
 }
 
 void Lns::set_path(std::int32_t r, const DensePath& path) {
@@ -236,7 +246,8 @@ std::vector<std::int32_t> Lns::random_group() {
 // A robot whose search fails keeps its old path when that still fits among the new ones, so
 // one hard robot does not waste the rest.
 std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only,
-                         bool shuffle) {
+                         bool shuffle, std::size_t max_expansions) {
+  if (max_expansions == 0) max_expansions = options_.max_expansions;
   std::int64_t old_sum = 0, lb_left = 0;
   last_expanded_ = 0;
   for (std::int32_t r : group) {
@@ -265,7 +276,7 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     const bool old_fits = shorter_only && occ_.fits(paths_[r]);
     const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
     if (bound >= lb_[r]) {
-      const SearchLimits limits{bound, options_.max_expansions};
+      const SearchLimits limits{bound, max_expansions};
       found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       last_expanded_ += search_.expanded();
     }

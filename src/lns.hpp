@@ -26,10 +26,15 @@ enum Rule : std::size_t { kDelayed = 0, kArea = 1, kRandom = 2 };
 // cannot beat the old path early (random-1, N = 1000: 1.5x the lower bound after 3.0-3.2 s
 // instead of 5.2-5.9 s), but forbids a robot to give way at a cost that others make up, which
 // the search needs later on (after 20 s: 1.37x against 1.33-1.34x). So both are tried, each as
-// often as it has gained per state expanded.
+// often as it has gained per state expanded. The same holds for the bound on each search's
+// states: 2,000 instead of 5,000 gains more early on (random-1 after 0.5 s: 1.48x against
+// 1.49x) and less later (after 5 s: 1.37x against 1.36x), so each neighbourhood draws one of
+// the two the same way (random-1..25 at 0.5 s / 1 s / 2 s: median 1.489x / 1.439x / 1.397x
+// against 1.497x / 1.450x / 1.399x with 5,000 alone; session 26).
 struct Choice {
   Rule rule = kRandom;
   bool shorter_only = true;
+  bool small_cap = false;  // each search of it may expand 2/5 of the options' states
 };
 
 class Lns {
@@ -57,8 +62,11 @@ class Lns {
   // Replans the group in a random order (in the order given when `shuffle` is false); keeps the
   // new paths when their sum is lower and returns the gain (0 when the old paths stay). Kept or
   // not, `old` (may be null) gets the group's old paths.
+  // `max_expansions` bounds each robot's search (0: the options' bound).
   std::int64_t replan(std::vector<std::int32_t>& group, std::vector<DensePath>* old, bool shorter_only,
-                      bool shuffle = true);
+                      bool shuffle = true, std::size_t max_expansions = 0);
+  // The bound on each search of a neighbourhood chosen as `choice`.
+  std::size_t expansions_for(const Choice& choice) const;
   std::size_t last_expanded() const { return last_expanded_; }  // by the last replan()
   void learn(const Choice& choice, std::int64_t gain, std::size_t group_size, std::size_t expanded);
   // Gives robot r `path` in place of its own.
@@ -105,6 +113,7 @@ class Lns {
   const std::vector<std::uint8_t>* taken_ = nullptr;  // during choose()
   std::array<double, 3> weights_{1, 1, 1};
   std::array<double, 2> mode_weights_{1, 1};  // shorter only, free
+  std::array<double, 2> cap_weights_{1, 1};   // the options' bound, 2/5 of it
   std::size_t last_expanded_ = 0;
 };
 

@@ -106,6 +106,7 @@ void commit_round(std::vector<std::unique_ptr<Lns>>& w, std::vector<Proposal>& p
     master.learn(p.choice, p.kept ? p.gain : 0, p.group.size(), p.expanded);
     if (p.kept) {
       ++report.accepted_by[p.choice.rule];
+      report.accepted_small_cap += p.choice.small_cap;
       note_gain(t0, master, report);
     }
   }
@@ -140,7 +141,7 @@ void run_rounds(std::vector<std::unique_ptr<Lns>>& w, std::size_t robots, const 
       Proposal& p = props[q];
       if (p.group.empty()) continue;
       try {
-        p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only);
+        p.gain = w[j]->replan(p.group, &p.old, p.choice.shorter_only, true, w[j]->expansions_for(p.choice));
         p.expanded = w[j]->last_expanded();
       } catch (...) {
         errors[j] = std::current_exception();

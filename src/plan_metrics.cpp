@@ -87,6 +87,7 @@ nlohmann::json improve_json(const ImproveReport& im) {
           {"accepted_delayed", im.accepted_by[0]},
           {"accepted_area", im.accepted_by[1]},
           {"accepted_random", im.accepted_by[2]},
+          {"accepted_small_cap", im.accepted_small_cap},
           {"flowtime_before", im.flowtime_before},
           {"flowtime_after", im.flowtime_after},
           {"cut_short", im.cut_short},

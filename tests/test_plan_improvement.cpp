@@ -165,6 +165,9 @@ TEST(PlanImprovement, ShortensTheStagedPlanOfADenseFleet) {
   EXPECT_EQ(r.iterations, 300U);
   EXPECT_GT(r.accepted, 0U);
   EXPECT_EQ(r.accepted, r.accepted_by[0] + r.accepted_by[1] + r.accepted_by[2]);
+  // Both search bounds are tried, and both gain.
+  EXPECT_GT(r.accepted_small_cap, 0U);
+  EXPECT_LT(r.accepted_small_cap, r.accepted);
   EXPECT_FALSE(r.cut_short);
   EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
   EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);

@@ -62,6 +62,7 @@ struct ImproveReport {
   bool used = false;  // the planner ran it (PlanOptions::improve)
   std::size_t iterations = 0, accepted = 0;
   std::array<std::size_t, 3> accepted_by{};  // by rule: delayed robot, area, random
+  std::size_t accepted_small_cap = 0;        // of them, with the smaller search bound (lns.hpp)
   std::int64_t flowtime_before = 0, flowtime_after = 0;
   bool cut_short = false;  // the deadline of `stop` (not the budget or the bound) ended it
   ReplanReport replan;     // the replanning before the search, when it ran
