@@ -84,7 +84,9 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   const std::string js = dir.path("p.json");
   const auto r = test::run_cli(
       "plan --map " + kMap + " --scen " + kScen +
-      " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --tail off --json " + js);
+      " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --improve-max-expansions 3000 "
+      "--tail off --json " +
+      js);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("_of_40_kept"), std::string::npos) << r.output;
   std::ifstream in(js);
@@ -93,9 +95,11 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(j["params"]["improve_seed"].get<int>(), 3);
   EXPECT_EQ(j["params"]["improve_threads"].get<int>(), 2);
   EXPECT_EQ(j["params"]["improve_s"].get<double>(), 0.0);  // iterations alone: no time bound
+  EXPECT_EQ(j["params"]["improve_max_expansions"].get<int>(), 3000);
   const auto& m = j["metrics"]["improve"];
   EXPECT_TRUE(m["used"].get<bool>());
   EXPECT_EQ(m["iterations"].get<int>(), 40);
+  EXPECT_LE(m["accepted_small_cap"].get<int>(), m["accepted"].get<int>());
   EXPECT_LE(m["flowtime_after"].get<long long>(), m["flowtime_before"].get<long long>());
   EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), m["flowtime_after"].get<long long>());
   const auto v = test::run_cli("validate --map " + kMap + " --scen " + kScen + " -N 400 --solution " + js);
@@ -109,7 +113,9 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_TRUE(j2["metrics"]["improve"]["cut_short"].get<bool>());
   EXPECT_LT(j2["metrics"]["planning_ms"].get<double>(), 3000.0);
   EXPECT_TRUE(j2["metrics"]["validated"].get<bool>());
-  // A time budget must be positive.
+  // A search must be allowed a state, and a time budget must be positive.
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-max-expansions 0").code,
+            2);
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 0").code, 2);
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-threads 0").code, 2);
 }
