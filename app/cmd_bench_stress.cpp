@@ -34,13 +34,17 @@ void add_stress_bench(CLI::App& bench, Runner& run) {
       ->capture_default_str();
   cmd->add_flag("--irregular", o->irregular,
                 "Roughen each warehouse: shelf blocks removed or grown, pillars that make dead ends");
+  cmd->add_flag("--keep-instances", o->keep_instances,
+                "Write every run's map and scen to OUT/instances/ (not only the unsolved and failed "
+                "ones), to replay any run with tracs plan");
   cmd->callback([&run, o, out] {
     run = [o, out] {
       o->out_dir = *out;
       o->command_line = fmt::format(
           "tracs bench stress --count {} --seed {} --time-limit {} "
-          "--max-density {}{} --out {}",
-          o->count, o->seed, o->time_limit_s, o->max_density, o->irregular ? " --irregular" : "", *out);
+          "--max-density {}{}{} --out {}",
+          o->count, o->seed, o->time_limit_s, o->max_density, o->irregular ? " --irregular" : "",
+          o->keep_instances ? " --keep-instances" : "", *out);
       const harness::StressSummary s = harness::run_stress(*o);
       std::cout << fmt::format(
           "stress: {} runs: solved {} unsolved {} invalid {} crashed {} hung {} error {} "

@@ -100,7 +100,7 @@ int run_plan(PlanArgs& args) {
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
       "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
-      "prioritized={} parking={} improve={} tail={}\n",
+      "prioritized={} parking={} improve={} polish={} tail={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots{}", to_string(m.finisher.status),
@@ -120,6 +120,9 @@ int run_plan(PlanArgs& args) {
                         m.improve.replan.kept ? fmt::format(":replanned_{}", m.improve.replan.flowtime)
                                               : std::string())
           : std::string("unused"),
+      m.polish.used ? fmt::format("{}->{}:{}_of_{}_kept", m.polish.flowtime_before, m.polish.flowtime_after,
+                                  m.polish.accepted, m.polish.iterations)
+                    : std::string("unused"),
       m.tail.used ? fmt::format("{}->{}", m.tail.makespan_before, m.tail.makespan_after)
                   : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
@@ -202,6 +205,18 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
          "stay: when the plan is staged, --improve first replans every robot from the staged plan's "
          "first half (starts -> holding cells), deepest goals first, and keeps that plan when shorter")
       ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--polish-above", args.options.polish.above,
+                 "stay, without --improve: a plan whose flowtime is above this times the lower bound gets "
+                 "--polish-iterations neighbourhoods of --improve's search, on fleets of up to "
+                 "--polish-iterations x --improve-neighborhood / 2 robots (0: never)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--polish-iterations", args.options.polish.iterations,
+                 "neighbourhoods of the polish (--improve-neighborhood, --improve-max-expansions and "
+                 "--improve-seed apply to it)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
       ->capture_default_str();
   cmd.add_option("--tail", args.tail,
                  "stay: replan the robots that finish last while that ends the plan earlier, when the last "

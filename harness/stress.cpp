@@ -202,6 +202,7 @@ StressSummary run_stress(const StressOptions& o) {
     const Grid grid = stress_grid(c);
     const Instance inst = random_instance(grid, c.n, seed);
     const Variant v = c.options.variant;
+    if (o.keep_instances) keep_instance(o.out_dir / "instances", seed, grid, inst);
     const auto plan_file =
         o.out_dir / "plans" / fmt::format("{}.{}", seed, v == Variant::kStay ? "txt" : "json");
     std::error_code ec;
@@ -235,7 +236,7 @@ StressSummary run_stress(const StressOptions& o) {
                 std::to_string(grid.free_count()),
                 std::to_string(c.n),
                 std::string(to_string(v)),
-                fmt::format("{:.3f}", c.options.rho),
+                fmt::format("{:.4f}", c.options.rho),  // exact: 0.1 + 0.9 k / 1000
                 std::to_string(c.options.headway),
                 std::to_string(c.options.router.k),
                 c.options.reorder ? "1" : "0",

@@ -44,9 +44,10 @@ struct StressOptions {
   std::uint64_t seed = 1;      // run i uses seed + i
   double time_limit_s = 10.0;  // per run; the child is killed at kill_after_s(limit)
   double max_density = 0.3;
-  bool irregular = false;    // roughened warehouses (stress_case)
-  bool progress = true;      // a progress line on stderr
-  std::string command_line;  // recorded in summary.md
+  bool irregular = false;       // roughened warehouses (stress_case)
+  bool keep_instances = false;  // every run's map and scen under DIR/instances/
+  bool progress = true;         // a progress line on stderr
+  std::string command_line;     // recorded in summary.md
 };
 
 // outcome per run: solved | unsolved (collision-free, some robots off their goals, or the

@@ -36,6 +36,7 @@ add_library(tracs
   pibt.cpp
   plan_compression.cpp
   plan_improvement.cpp
+  plan_polish.cpp
   plan_reordering.cpp
   plan_metrics.cpp
   planner.cpp

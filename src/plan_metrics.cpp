@@ -174,6 +174,7 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
                   {"cut_short", ro.cut_short},
                   {"ms", ro.ms}};
   j["improve"] = improve_json(m.improve);
+  j["polish"] = improve_json(m.polish);
   j["tail"] = tail_json(m.tail);
   j["staging"] = staging_json(m.staging);
   const PrioritizedReport& pr = m.prioritized;
@@ -248,6 +249,8 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"improve_seed", o.improvement.seed},
           {"improve_threads", o.improvement.threads},
           {"improve_replan", o.improvement.replan_first_half},
+          {"polish_above", o.polish.above},
+          {"polish_iterations", o.polish.iterations},
           {"tail", o.tail.enabled},
           {"tail_ratio", o.tail.ratio},
           {"tail_max_searches", o.tail.max_searches},

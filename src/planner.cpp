@@ -496,8 +496,8 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   return best;
 }
 
-// The passes on a solved `stay` plan, in order: the reordering, the improvement phase and the
-// tail shortening, each when its option is on.
+// The passes on a solved `stay` plan, in order: the reordering, the improvement phase (or else
+// the polish of a long plan) and the tail shortening, each when its option is on.
 void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                       const Termination& stop, Clock::time_point clock_start,
                       const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
@@ -520,6 +520,11 @@ void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const Pla
     if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
       read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
     }
+  }
+  if (!options.improve) {
+    res.metrics.polish = polish_plan(graph, inst, res.solution.paths, res.finish, options.polish,
+                                     options.improvement, &polish_stop);
+    if (res.metrics.polish.accepted > 0) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
   }
   // Last, so that it only shortens what the improvement phase leaves (which is the same as
   // without it): that phase's random path would lead elsewhere from another start.

@@ -79,6 +79,37 @@ TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
   EXPECT_NE(test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 20 --tail-ratio -1").code, 0);
 }
 
+// Stress seed 1956, whose finishing search leaves a plan at 80x the lower bound (test_plan_polish.cpp).
+TEST(CliPlan, PolishIsRecordedAndItsPlanValidates) {
+  test::TempDir dir("plan-polish");
+  const std::string js = dir.path("p.json");
+  const std::string map = kData + "/stress-1956.map", scen = kData + "/stress-1956.scen";
+  const std::string run = "plan --map " + map + " --scen " + scen + " -N 24 --rho 0.613 --headway 0 -k 2";
+  const auto r = test::run_cli(run + " --polish-iterations 150 --tail off --json " + js);
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(js);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["params"]["polish_above"].get<double>(), 3.0);
+  EXPECT_EQ(j["params"]["polish_iterations"].get<int>(), 150);
+  const auto& p = j["metrics"]["polish"];
+  EXPECT_TRUE(p["used"].get<bool>());
+  EXPECT_EQ(p["iterations"].get<int>(), 150);
+  EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), p["flowtime_after"].get<long long>());
+  EXPECT_LT(p["flowtime_after"].get<long long>(), p["flowtime_before"].get<long long>());
+  const std::string summary = "polish=" + std::to_string(p["flowtime_before"].get<long long>()) + "->" +
+                              std::to_string(p["flowtime_after"].get<long long>()) + ":" +
+                              std::to_string(p["accepted"].get<int>()) + "_of_150_kept";
+  EXPECT_NE(r.output.find(summary), std::string::npos) << r.output;
+  const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 24 --solution " + js);
+  EXPECT_EQ(v.code, 0) << v.output;
+
+  const auto off = test::run_cli(run + " --polish-above 0");
+  ASSERT_EQ(off.code, 0) << off.output;
+  EXPECT_NE(off.output.find("polish=unused"), std::string::npos) << off.output;
+  EXPECT_EQ(test::run_cli(run + " --polish-above -1").code, 2);
+  EXPECT_EQ(test::run_cli(run + " --polish-iterations 0").code, 2);
+}
+
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-improve");
   const std::string js = dir.path("p.json");

@@ -127,6 +127,7 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   // the last search does.
   opt.lacam.swap = false;
   opt.last_search = false;
+  opt.polish.above = 0;  // the search's own plan (PolishOptions)
   const PlanResult without = solve(bg, inst, opt);
   EXPECT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
   EXPECT_FALSE(without.metrics.last_search.used);

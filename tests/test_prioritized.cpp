@@ -141,15 +141,27 @@ TEST(Prioritized, IsTheAttemptThatSolvesStressSeed420) {
   EXPECT_FALSE(off.metrics.continued_search.used);
 
   // Without prioritized planning and the search from the starts, the best attempt's finishing
-  // search gone on past its node bound solves the seed, with a far longer plan.
+  // search gone on past its node bound solves the seed, with a far longer plan (makespan 4,207).
   opt.continue_search = true;
+  opt.polish.above = 0;
   const PlanResult on = solve(bg, inst, opt);
   ASSERT_EQ(on.status, PlanStatus::kSolved) << on.message;
   testutil::expect_valid_plan(bg.graph, inst, on.solution);
   EXPECT_TRUE(on.metrics.continued_search.used);
   EXPECT_EQ(on.metrics.continued_search.status, PlanStatus::kSolved);
   EXPECT_GT(on.metrics.continued_search.stats.nodes, opt.lacam.max_nodes);
-  EXPECT_GT(on.metrics.makespan, res.metrics.makespan);
+  EXPECT_FALSE(on.metrics.polish.used);
+  EXPECT_GT(on.metrics.makespan, 20 * res.metrics.makespan);
+
+  // The polish (on by default) takes that plan down to about prioritized planning's.
+  opt.polish = PolishOptions{};
+  const PlanResult polished = solve(bg, inst, opt);
+  ASSERT_EQ(polished.status, PlanStatus::kSolved) << polished.message;
+  testutil::expect_valid_plan(bg.graph, inst, polished.solution);
+  EXPECT_TRUE(polished.metrics.polish.used);
+  EXPECT_EQ(polished.metrics.polish.flowtime_before, on.metrics.flowtime);
+  EXPECT_LT(polished.metrics.flowtime, 2 * res.metrics.flowtime);
+  EXPECT_LT(polished.metrics.makespan, 2 * res.metrics.makespan);
 }
 
 }  // namespace

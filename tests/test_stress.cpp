@@ -173,5 +173,35 @@ TEST(Stress, CliRunsAndReportsCounts) {
   EXPECT_NE(r.output.find("invalid 0 crashed 0 hung 0"), std::string::npos) << r.output;
 }
 
+// --keep-instances writes every run's map and scen, from which `tracs plan` with the row's
+// settings repeats the run: seed 6 is a stay run with none of the optional passes.
+TEST(Stress, KeptInstancesReplayToTheSamePlan) {
+  test::TempDir dir("stress-keep");
+  const std::string out = dir.path("o");
+  const auto r = test::run_cli("bench stress --count 2 --seed 6 --keep-instances --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* seed : {"6", "7"}) {
+    for (const char* ext : {".map", ".scen"}) {
+      EXPECT_TRUE(std::filesystem::exists(out + "/instances/stress-" + seed + ext)) << seed << ext;
+    }
+  }
+  const harness::CsvTable t = harness::read_csv(out + "/stress.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  const auto& row = t.rows[0];
+  ASSERT_EQ(row[t.column("variant")], "stay");
+  ASSERT_EQ(row[t.column("reorder")], "0");
+  ASSERT_EQ(row[t.column("improve")], "0");
+  const std::string inst = out + "/instances/stress-6";
+  const auto plan =
+      test::run_cli("plan --map " + inst + ".map --scen " + inst + ".scen -N " + row[t.column("n")] +
+                    " --rho " + row[t.column("rho")] + " --headway " + row[t.column("headway")] + " -k " +
+                    row[t.column("k")] + " --time-limit 10");
+  ASSERT_EQ(plan.code, 0) << plan.output;
+  EXPECT_NE(plan.output.find(" flowtime=" + row[t.column("flowtime")] + " "), std::string::npos)
+      << plan.output << "\nCSV flowtime " << row[t.column("flowtime")];
+  EXPECT_NE(plan.output.find(" makespan=" + row[t.column("makespan")] + " "), std::string::npos)
+      << plan.output;
+}
+
 }  // namespace
 }  // namespace tracs

@@ -18,6 +18,7 @@
 #include "tracs/lacam.hpp"
 #include "tracs/parking_pibt.hpp"
 #include "tracs/plan_improvement.hpp"
+#include "tracs/plan_polish.hpp"
 #include "tracs/plan_reordering.hpp"
 #include "tracs/plan_status.hpp"
 #include "tracs/prioritized_planning.hpp"
@@ -106,6 +107,12 @@ struct PlanOptions {
   // 0.56 s, 1.36x after 5 s; session 22).
   bool improve = false;
   ImproveOptions improvement;
+  // stay, when `improve` is off: a solved plan above polish.above times the lower bound gets
+  // polish.iterations neighbourhoods of that phase (plan_polish.hpp; improvement's neighbourhood
+  // size, search bound and seed), then the tail shortening. On by default: the plans the
+  // searches finish can be tens of times the bound (stress seeds 1-2,000: 143 of 1,014 solved
+  // `stay` plans above 3x; with the polish 26, at a median of 13 ms more; session 27).
+  PolishOptions polish;
   // stay: after the reordering and the improvement phase, the robots that finish last
   // replanned while that ends the plan earlier, when its end is uneven (tail_shortening.hpp;
   // tail.enabled, tail.ratio). On by default: on warehouse-20-40-10-2-1 at N = 1000 the
@@ -156,6 +163,7 @@ struct PlanMetrics {
   FinishReport last_search;       // the search from the starts after every attempt (from_step 0)
   ReorderReport reorder;          // the reordering pass at the end (PlanOptions::reorder)
   ImproveReport improve;          // the improvement phase after it (PlanOptions::improve)
+  ImproveReport polish;           // the bounded polish (PlanOptions::polish), when it ran
   TailReport tail;                // the tail shortening (PlanOptions::tail)
   int attempts = 0;               // attempts made (stay retries with other settings)
   bool validated = false;         // the validator ran and found the plan valid

@@ -1,0 +1,49 @@
+// A bounded polish of long `stay` plans (our addition, not in the TRACS paper): the improvement
+// phase of plan_improvement.hpp for a fixed number of neighbourhoods, run by default on a plan
+// whose flowtime is far above the lower bound.
+//
+// Such plans come mostly from the searches that finish what the scheduler leaves (lacam.hpp):
+// on the 1,014 solved `stay` runs of stress seeds 1-2,000, 143 plans were above 3x the lower
+// bound and 28 above 10x (seed 661: 10 robots on a 16x5 ring, flowtime 31,088 against a bound
+// of 55). The phase's delayed-robot neighbourhoods take most of that detour out. It is kept
+// off plans near the bound, where a few hundred neighbourhoods gain little for their time
+// (warehouse-10-20-10-2-1 at N = 1000: 2.22x in about 26 ms; --improve is the anytime phase).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "tracs/instance.hpp"
+#include "tracs/plan_improvement.hpp"
+#include "tracs/routing_graph.hpp"
+#include "tracs/termination.hpp"
+
+namespace tracs {
+
+// It runs only where its neighbourhoods can take each robot in about twice (robots <= iterations
+// x neighbourhood size / 2; 800 with the defaults): on the 207x457 preset at 9,951 robots
+// (3.6x) 200 neighbourhoods took 1.8 s for 0.6% less flowtime, and the stress runs have at most
+// 577 robots.
+struct PolishOptions {
+  double above = 3.0;            // runs when flowtime > above x the lower bound (<= 0: never)
+  std::size_t iterations = 200;  // neighbourhoods (deterministic: no time bound but the deadline)
+};
+
+// True when `flowtime` is above `factor` times the sum of the robots' grid distances (the lower
+// bound of SPEC §2). Cheap when it is not: the sum of Manhattan distances bounds that sum from
+// below, and the grid searches stop once their sum is large enough. False when `stop`'s
+// deadline passes first.
+bool flowtime_above_bound(const Grid& grid, const Instance& inst, std::int64_t flowtime, double factor,
+                          const Termination* stop);
+
+// `paths`: a solved `stay` plan; `finish[i]`: robot i's finish step in it. Runs `options`'
+// iterations of improve_plan() with `search`'s neighbourhood size, search bound and seed (one
+// searcher, no replanning from a first half) when the plan is above the factor and the fleet
+// small enough (above); the report's `used` says whether it ran.
+ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
+                          std::vector<std::vector<Cell>>& paths, const std::vector<std::int64_t>& finish,
+                          const PolishOptions& options, const ImproveOptions& search,
+                          const Termination* stop);
+
+}  // namespace tracs
