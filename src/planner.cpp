@@ -498,9 +498,9 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
 
 // The passes on a solved `stay` plan, in order: the reordering, the improvement phase (or else
 // the polish of a long plan) and the tail shortening, each when its option is on.
-void polish_stay_plan(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                      const Termination& stop, Clock::time_point clock_start,
-                      const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
+void run_stay_passes(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                     const Termination& stop, Clock::time_point clock_start,
+                     const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
   if (options.reorder) {
     const Clock::time_point r0 = Clock::now();
     res.metrics.reorder = reorder_plan(res.solution.paths, options.reordering, &stop);
@@ -605,7 +605,7 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
   if (options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
-    polish_stay_plan(graph, inst, options, stop, clock_start, first_half, res);
+    run_stay_passes(graph, inst, options, stop, clock_start, first_half, res);
   }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;

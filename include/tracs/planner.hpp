@@ -111,7 +111,7 @@ struct PlanOptions {
   // polish.iterations neighbourhoods of that phase (plan_polish.hpp; improvement's neighbourhood
   // size, search bound and seed), then the tail shortening. On by default: the plans the
   // searches finish can be tens of times the bound (stress seeds 1-2,000: 143 of 1,014 solved
-  // `stay` plans above 3x; with the polish 26, at a median of 13 ms more; session 27).
+  // `stay` plans above 3x; with the polish 33, at a median of 12 ms more; session 27).
   PolishOptions polish;
   // stay: after the reordering and the improvement phase, the robots that finish last
   // replanned while that ends the plan earlier, when its end is uneven (tail_shortening.hpp;
