@@ -57,6 +57,14 @@ int time_limit_before_planning(const PlanArgs& args, const char* phase,
   return kExitFailed;
 }
 
+// The summary line's field for a run of the neighbourhood search (the improvement phase, or
+// the polish, whose replanning never runs).
+std::string neighbourhood_field(const ImproveReport& r) {
+  if (!r.used) return "unused";
+  return fmt::format("{}->{}:{}_of_{}_kept{}", r.flowtime_before, r.flowtime_after, r.accepted, r.iterations,
+                     r.replan.kept ? fmt::format(":replanned_{}", r.replan.flowtime) : std::string());
+}
+
 int run_plan(PlanArgs& args) {
   // --time-limit covers the whole command up to the answer: loading, graph construction,
   // planning and validation. Writing the plan files afterwards is not cut short (an 85 MB
@@ -114,15 +122,7 @@ int run_plan(PlanArgs& args) {
                          : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
                      : std::string("unused"),
-      m.improve.used
-          ? fmt::format("{}->{}:{}_of_{}_kept{}", m.improve.flowtime_before, m.improve.flowtime_after,
-                        m.improve.accepted, m.improve.iterations,
-                        m.improve.replan.kept ? fmt::format(":replanned_{}", m.improve.replan.flowtime)
-                                              : std::string())
-          : std::string("unused"),
-      m.polish.used ? fmt::format("{}->{}:{}_of_{}_kept", m.polish.flowtime_before, m.polish.flowtime_after,
-                                  m.polish.accepted, m.polish.iterations)
-                    : std::string("unused"),
+      neighbourhood_field(m.improve), neighbourhood_field(m.polish),
       m.tail.used ? fmt::format("{}->{}", m.tail.makespan_before, m.tail.makespan_after)
                   : std::string("unused"));
   if (!solved) std::cerr << res.message << '\n';
