@@ -57,8 +57,8 @@ int time_limit_before_planning(const PlanArgs& args, const char* phase,
   return kExitFailed;
 }
 
-// The summary line's field for a run of the neighbourhood search (the improvement phase, or
-// the polish, whose replanning never runs).
+// The summary line's field for the improvement phase or the polish: flowtime before and after,
+// the neighbourhoods kept, and the replanned plan's flowtime when it was kept.
 std::string neighbourhood_field(const ImproveReport& r) {
   if (!r.used) return "unused";
   return fmt::format("{}->{}:{}_of_{}_kept{}", r.flowtime_before, r.flowtime_after, r.accepted, r.iterations,
@@ -212,6 +212,11 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
                  "--polish-iterations x --improve-neighborhood / 2 robots (0: never)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--polish-replan-up-to", args.options.polish.replan_up_to,
+                 "stay, without --improve: a staged plan of robots x free cells up to this is first "
+                 "replanned from its first half, as --improve-replan does (0: never)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 62))
       ->capture_default_str();
   cmd.add_option("--polish-iterations", args.options.polish.iterations,
                  "neighbourhoods of the polish (--improve-neighborhood, --improve-max-expansions and "

@@ -251,6 +251,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"improve_replan", o.improvement.replan_first_half},
           {"polish_above", o.polish.above},
           {"polish_iterations", o.polish.iterations},
+          {"polish_replan_up_to", o.polish.replan_up_to},
           {"tail", o.tail.enabled},
           {"tail_ratio", o.tail.ratio},
           {"tail_max_searches", o.tail.max_searches},

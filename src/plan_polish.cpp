@@ -28,19 +28,35 @@ bool flowtime_above_bound(const Grid& grid, const Instance& inst, std::int64_t f
   return true;
 }
 
+bool polish_replans(const PolishOptions& options, const Grid& grid, std::size_t robots) {
+  return robots > 0 && robots * grid.free_count() <= options.replan_up_to;
+}
+
 ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
                           std::vector<std::vector<Cell>>& paths, const std::vector<std::int64_t>& finish,
-                          const PolishOptions& options, const ImproveOptions& search,
-                          const Termination* stop) {
-  if (options.above <= 0 || 2 * inst.size() > options.iterations * search.neighborhood) return {};
-  const std::int64_t flowtime = std::accumulate(finish.begin(), finish.end(), std::int64_t{0});
-  if (!flowtime_above_bound(graph.grid(), inst, flowtime, options.above, stop)) return {};
+                          const PolishOptions& options, const ImproveOptions& search, const Termination* stop,
+                          const std::vector<std::vector<Cell>>* first_half) {
   ImproveOptions o = search;
-  o.time_s = 0;
-  o.iterations = options.iterations;
+  o.time_s = 0;  // bounded by count alone, so that the plan is the same on any host
   o.threads = 1;
-  o.replan_first_half = false;  // a staged plan's first half is kept only for --improve
-  ImproveReport report = improve_plan(graph, inst, paths, o, stop);
+  o.replan_first_half = false;
+  const std::int64_t flowtime = std::accumulate(finish.begin(), finish.end(), std::int64_t{0});
+  const bool covered = 2 * inst.size() <= options.iterations * search.neighborhood;
+  if (options.above > 0 && covered &&
+      flowtime_above_bound(graph.grid(), inst, flowtime, options.above, stop)) {
+    // A long plan gets the neighbourhoods straight from it: replanned first, the 144 regular
+    // stress plans above 3x (session 27) summed to 1,065,400 instead of 1,076,200, about even,
+    // and a replanned plan leaves less to them on some (stress seed 1899: 5,382 -> 2,595 from
+    // the staged plan, 3,042 from the replanned 3,565).
+    o.iterations = options.iterations;
+    ImproveReport report = improve_plan(graph, inst, paths, o, stop);
+    report.used = true;
+    return report;
+  }
+  if (first_half == nullptr || !polish_replans(options, graph.grid(), inst.size())) return {};
+  o.iterations = 0;  // with no time bound either: the replanning alone
+  o.replan_first_half = true;
+  ImproveReport report = improve_plan(graph, inst, paths, o, stop, first_half);
   report.used = true;
   return report;
 }

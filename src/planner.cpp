@@ -375,7 +375,9 @@ ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a
     case Attempt::kPrioritized:
       return prioritize(c.graph, c.inst, a, c.stop, m.prioritized);
     case Attempt::kStaging: {
-      const bool replan = c.options.improve && c.options.improvement.replan_first_half;
+      // Its first half is kept for a replanning after it: the improvement phase's, or the polish's.
+      const bool replan = c.options.improve ? c.options.improvement.replan_first_half
+                                            : polish_replans(c.options.polish, c.graph.grid(), c.inst.size());
       return stage_and_plan(c.graph, c.inst, c.staging.holding().cells, c.staging.holding().assigned, a,
                             c.clock_start, c.stop, m.staging, replan ? &c.first_half : nullptr);
     }
@@ -522,9 +524,12 @@ void run_stay_passes(const RoutingGraph& graph, const Instance& inst, const Plan
     }
   }
   if (!options.improve) {
-    res.metrics.polish = polish_plan(graph, inst, res.solution.paths, res.finish, options.polish,
-                                     options.improvement, &polish_stop);
-    if (res.metrics.polish.accepted > 0) read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    res.metrics.polish =
+        polish_plan(graph, inst, res.solution.paths, res.finish, options.polish, options.improvement,
+                    &polish_stop, first_half.empty() ? nullptr : &first_half);
+    if (res.metrics.polish.accepted > 0 || res.metrics.polish.replan.kept) {
+      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+    }
   }
   // Last, so that it only shortens what the improvement phase leaves (which is the same as
   // without it): that phase's random path would lead elsewhere from another start.

@@ -91,6 +91,8 @@ TEST(CliPlan, PolishIsRecordedAndItsPlanValidates) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["params"]["polish_above"].get<double>(), 3.0);
   EXPECT_EQ(j["params"]["polish_iterations"].get<int>(), 150);
+  EXPECT_EQ(j["params"]["polish_replan_up_to"].get<long long>(), 4'000'000);
+  EXPECT_FALSE(j["metrics"]["polish"]["replan"]["used"].get<bool>());  // not staged
   const auto& p = j["metrics"]["polish"];
   EXPECT_TRUE(p["used"].get<bool>());
   EXPECT_EQ(p["iterations"].get<int>(), 150);
@@ -108,6 +110,7 @@ TEST(CliPlan, PolishIsRecordedAndItsPlanValidates) {
   EXPECT_NE(off.output.find("polish=unused"), std::string::npos) << off.output;
   EXPECT_EQ(test::run_cli(run + " --polish-above -1").code, 2);
   EXPECT_EQ(test::run_cli(run + " --polish-iterations 0").code, 2);
+  EXPECT_EQ(test::run_cli(run + " --polish-replan-up-to -1").code, 2);
 }
 
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
@@ -249,7 +252,7 @@ TEST(CliPlan, RobotsHoldInPlaceBeyondTheHoldingCells) {
   EXPECT_EQ(test::run_cli(plan + " --hold-in-place sometimes").code, 2);
 }
 
-TEST(CliPlan, ImproveReplansAStagedPlanFromItsFirstHalf) {
+TEST(CliPlan, ImproveAndPolishReplanAStagedPlanFromItsFirstHalf) {
   // The small warehouse with its robots staged (some holding their goal or start): the
   // improvement replans them from the first half first, says so, and the plan validates.
   test::TempDir dir("plan-replan");
@@ -284,6 +287,32 @@ TEST(CliPlan, ImproveReplansAStagedPlanFromItsFirstHalf) {
     EXPECT_FALSE(j["metrics"]["improve"]["replan"]["used"].get<bool>());
   }
   EXPECT_EQ(test::run_cli(plan + " --improve-replan maybe").code, 2);
+
+  // Without --improve. The staged plan is 3.9x the lower bound: with the polish's factor above
+  // that, the polish replans it from the first half (78 robots x 450 free cells, under its
+  // bound) instead of searching neighbourhoods, says so, and the plan validates.
+  const std::string polish = "plan --map " + map + " --scen " + scen +
+                             " -N 78 --hold-in-place first --polish-above 5 --tail off --json " + js;
+  const auto p = test::run_cli(polish);
+  ASSERT_EQ(p.code, 0) << p.output;
+  EXPECT_NE(p.output.find("improve=unused"), std::string::npos) << p.output;
+  {
+    std::ifstream in(js);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto& m = j["metrics"]["polish"];
+    EXPECT_TRUE(m["replan"]["kept"].get<bool>());
+    const std::string field = "polish=" + std::to_string(m["flowtime_before"].get<long long>()) + "->" +
+                              std::to_string(m["flowtime_after"].get<long long>()) +
+                              ":0_of_0_kept:replanned_" +
+                              std::to_string(m["replan"]["flowtime"].get<long long>()) + " ";
+    EXPECT_NE(p.output.find(field), std::string::npos) << p.output;
+    EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), m["flowtime_after"].get<long long>());
+  }
+  const auto pv = test::run_cli("validate --map " + map + " --scen " + scen + " -N 78 --solution " + js);
+  EXPECT_EQ(pv.code, 0) << pv.output;
+  const auto unreplanned = test::run_cli(polish + " --polish-replan-up-to 0");
+  ASSERT_EQ(unreplanned.code, 0) << unreplanned.output;
+  EXPECT_EQ(unreplanned.output.find(":replanned_"), std::string::npos) << unreplanned.output;
 }
 
 TEST(CliPlan, VanishWritesJsonThatValidates) {

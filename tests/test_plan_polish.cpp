@@ -87,6 +87,59 @@ TEST(PlanPolish, LeavesAPlanNearTheBoundAlone) {
   EXPECT_EQ(res.solution.paths, raw.solution.paths);
 }
 
+// warehouse-10-20-10-2-1, random-1, N = 500 (robots x free cells 2,849,500, under the bound):
+// staged first, then replanned from the staged plan's first half by default. Measured:
+// 77,751 -> 57,451 (1.42x the lower bound of 40,358).
+TEST(PlanPolish, ReplansAStagedPlanFromItsFirstHalf) {
+  const testutil::DataInstance d =
+      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 500);
+  PlanOptions opt;
+  opt.time_limit_s = 300;
+  opt.polish.replan_up_to = 0;
+  const PlanResult staged = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(staged.status, PlanStatus::kSolved) << staged.message;
+  ASSERT_TRUE(staged.metrics.staging.used);
+  EXPECT_FALSE(staged.metrics.polish.used);
+
+  opt.polish = PolishOptions{};
+  const PlanResult res = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  testutil::expect_valid_plan(d.bg.graph, d.inst, res.solution);
+  EXPECT_TRUE(res.metrics.validated);
+  EXPECT_TRUE(res.metrics.staging.used);
+  const ImproveReport& p = res.metrics.polish;
+  EXPECT_TRUE(p.used);
+  EXPECT_TRUE(p.replan.used);
+  EXPECT_TRUE(p.replan.kept);
+  EXPECT_EQ(p.iterations, 0u);  // 1.42x: no neighbourhoods after it
+  EXPECT_EQ(p.replan.direct + p.replan.via_holding + p.replan.staged, d.inst.size());
+  EXPECT_EQ(p.flowtime_before, staged.metrics.flowtime);
+  EXPECT_EQ(p.flowtime_after, res.metrics.flowtime);
+  EXPECT_EQ(p.replan.flowtime, res.metrics.flowtime);
+  EXPECT_LT(res.metrics.flowtime * 100, staged.metrics.flowtime * 80);
+  EXPECT_LT(res.metrics.flowtime * 2, res.metrics.lower_bound * 3);
+  // No time share: the same plan again.
+  EXPECT_EQ(solve(d.bg, d.inst, opt).solution.paths, res.solution.paths);
+  // --improve replans itself (by its own rules), and the polish stays off.
+  opt.improve = true;
+  opt.improvement.time_s = 0;
+  opt.improvement.iterations = 0;
+  const PlanResult improved = solve(d.bg, d.inst, opt);
+  EXPECT_TRUE(improved.metrics.improve.replan.used);
+  EXPECT_FALSE(improved.metrics.polish.used);
+}
+
+TEST(PlanPolish, ReplansUpToItsBoundOfRobotsTimesFreeCells) {
+  const Grid grid = testutil::grid_from({"....", ".@..", "...."});  // 11 free cells
+  PolishOptions o;
+  o.replan_up_to = 110;
+  EXPECT_TRUE(polish_replans(o, grid, 10));
+  EXPECT_FALSE(polish_replans(o, grid, 11));
+  EXPECT_FALSE(polish_replans(o, grid, 0));
+  o.replan_up_to = 0;
+  EXPECT_FALSE(polish_replans(o, grid, 1));
+}
+
 // The bound is the sum of grid distances, not of Manhattan ones: a robot that must go round a
 // wall (2 apart, 4 moves) has a plan of 7 steps within 2x its bound, though 7 > 2 x 2.
 TEST(PlanPolish, ComparesWithTheGridDistancesAroundWalls) {

@@ -1,6 +1,7 @@
-// A bounded polish of long `stay` plans (our addition, not in the TRACS paper): the improvement
-// phase of plan_improvement.hpp for a fixed number of neighbourhoods, run by default on a plan
-// whose flowtime is far above the lower bound.
+// A bounded polish of `stay` plans (our addition, not in the TRACS paper), by default: the
+// improvement phase of plan_improvement.hpp for a fixed number of neighbourhoods on a plan whose
+// flowtime is far above the lower bound, or else that phase's replanning of a staged plan from
+// its first half where that is cheap (below).
 //
 // Such plans come mostly from the searches that finish what the scheduler leaves (lacam.hpp):
 // on the 1,014 solved `stay` runs of stress seeds 1-2,000, 143 plans were above 3x the lower
@@ -14,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tracs/grid.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/plan_improvement.hpp"
 #include "tracs/routing_graph.hpp"
@@ -25,10 +27,21 @@ namespace tracs {
 // x neighbourhood size / 2; 800 with the defaults): on the 207x457 preset at 9,951 robots
 // (3.6x) 200 neighbourhoods took 1.8 s for 0.6% less flowtime, and the stress runs have at most
 // 577 robots.
+//
+// A staged plan (staging.hpp) within the factor is instead replanned from its first half (as by
+// ImproveOptions::replan_first_half, untimed) where robots x free cells <= replan_up_to: on
+// warehouse-10-20-10-2-1 at N = 500 (random-1..25, session 28) that took the median plan from
+// 1.93x to 1.45x the lower bound for 34 ms more (12 -> 46 ms). The replanning's time grows with
+// both (about 12 ns per robot and cell there at N = 500, 26 ns at N = 1,000, where it would take
+// the 25 ms plan to about 160 ms: the bound of 4,000,000 keeps it to N <= 701 there).
 struct PolishOptions {
-  double above = 3.0;            // runs when flowtime > above x the lower bound (<= 0: never)
-  std::size_t iterations = 200;  // neighbourhoods (deterministic: no time bound but the deadline)
+  double above = 3.0;                    // runs when flowtime > above x the lower bound (<= 0: never)
+  std::size_t iterations = 200;          // neighbourhoods (deterministic: no time bound but the deadline)
+  std::size_t replan_up_to = 4'000'000;  // robots x free cells (0: never replans)
 };
+
+// True when the polish replans a staged plan of `robots` on `grid` (PolishOptions::replan_up_to).
+bool polish_replans(const PolishOptions& options, const Grid& grid, std::size_t robots);
 
 // True when `flowtime` is above `factor` times the sum of the robots' grid distances (the lower
 // bound of SPEC §2). Cheap when it is not: the sum of Manhattan distances bounds that sum from
@@ -37,13 +50,15 @@ struct PolishOptions {
 bool flowtime_above_bound(const Grid& grid, const Instance& inst, std::int64_t flowtime, double factor,
                           const Termination* stop);
 
-// `paths`: a solved `stay` plan; `finish[i]`: robot i's finish step in it. Runs `options`'
-// iterations of improve_plan() with `search`'s neighbourhood size, search bound and seed (one
-// searcher, no replanning from a first half) when the plan is above the factor and the fleet
-// small enough (above); the report's `used` says whether it ran.
+// `paths`: a solved `stay` plan; `finish[i]`: robot i's finish step in it; `first_half`: where
+// staging made it, its first half (as for improve_plan()), else null. A plan above the factor,
+// on a fleet small enough (above), gets `options`' iterations of improve_plan() with `search`'s
+// neighbourhood size, search bound and seed (one searcher). Else a staged plan where
+// polish_replans() is replanned from its first half. The report's `used` says whether either
+// ran (`iterations` > 0 or `replan.used` says which).
 ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
                           std::vector<std::vector<Cell>>& paths, const std::vector<std::int64_t>& finish,
-                          const PolishOptions& options, const ImproveOptions& search,
-                          const Termination* stop);
+                          const PolishOptions& options, const ImproveOptions& search, const Termination* stop,
+                          const std::vector<std::vector<Cell>>* first_half = nullptr);
 
 }  // namespace tracs
