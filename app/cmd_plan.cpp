@@ -218,6 +218,11 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
                  "replanned from its first half, as --improve-replan does (0: never)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 62))
       ->capture_default_str();
+  cmd.add_option("--polish-retry-neighborhood", args.options.polish.retry_neighborhood,
+                 "stay, without --improve: a plan still above --polish-above after the polish gets "
+                 "--polish-iterations neighbourhoods more of this many robots (0: never)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 20))
+      ->capture_default_str();
   cmd.add_option("--polish-iterations", args.options.polish.iterations,
                  "neighbourhoods of the polish (--improve-neighborhood, --improve-max-expansions and "
                  "--improve-seed apply to it)")

@@ -252,6 +252,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"polish_above", o.polish.above},
           {"polish_iterations", o.polish.iterations},
           {"polish_replan_up_to", o.polish.replan_up_to},
+          {"polish_retry_neighborhood", o.polish.retry_neighborhood},
           {"tail", o.tail.enabled},
           {"tail_ratio", o.tail.ratio},
           {"tail_max_searches", o.tail.max_searches},

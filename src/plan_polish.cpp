@@ -28,6 +28,22 @@ bool flowtime_above_bound(const Grid& grid, const Instance& inst, std::int64_t f
   return true;
 }
 
+namespace {
+
+// `second`, a pass that went on from where `first` ended, taken into `first`.
+void append_pass(ImproveReport& first, const ImproveReport& second) {
+  first.iterations += second.iterations;
+  first.accepted += second.accepted;
+  for (std::size_t k = 0; k < first.accepted_by.size(); ++k) first.accepted_by[k] += second.accepted_by[k];
+  first.accepted_small_cap += second.accepted_small_cap;
+  first.flowtime_after = second.flowtime_after;
+  first.cut_short = first.cut_short || second.cut_short;
+  for (const auto& [ms, flowtime] : second.trace) first.trace.emplace_back(first.ms + ms, flowtime);
+  first.ms += second.ms;
+}
+
+}  // namespace
+
 bool polish_replans(const PolishOptions& options, const Grid& grid, std::size_t robots) {
   return robots > 0 && robots * grid.free_count() <= options.replan_up_to;
 }
@@ -41,8 +57,10 @@ ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
   o.threads = 1;
   o.replan_first_half = false;
   const std::int64_t flowtime = std::accumulate(finish.begin(), finish.end(), std::int64_t{0});
-  const bool covered = 2 * inst.size() <= options.iterations * search.neighborhood;
-  if (options.above > 0 && covered &&
+  const auto covered = [&](std::size_t neighborhood) {
+    return neighborhood > 0 && 2 * inst.size() <= options.iterations * neighborhood;
+  };
+  if (options.above > 0 && covered(search.neighborhood) &&
       flowtime_above_bound(graph.grid(), inst, flowtime, options.above, stop)) {
     // A long plan gets the neighbourhoods straight from it: replanned first, the 144 regular
     // stress plans above 3x (session 27) summed to 1,065,400 instead of 1,076,200, about even,
@@ -51,6 +69,14 @@ ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
     o.iterations = options.iterations;
     ImproveReport report = improve_plan(graph, inst, paths, o, stop);
     report.used = true;
+    // Still long: some puzzles keep nothing of neighbourhoods as large as their fleet, which
+    // smaller ones solve (stress seed 984, 9 robots on a ring: 64x the bound after 200 of 8
+    // robots, 5.4x after 200 more of 4).
+    if (covered(options.retry_neighborhood) &&
+        flowtime_above_bound(graph.grid(), inst, report.flowtime_after, options.above, stop)) {
+      o.neighborhood = options.retry_neighborhood;
+      append_pass(report, improve_plan(graph, inst, paths, o, stop));
+    }
     return report;
   }
   if (first_half == nullptr || !polish_replans(options, graph.grid(), inst.size())) return {};

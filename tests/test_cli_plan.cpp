@@ -92,6 +92,7 @@ TEST(CliPlan, PolishIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(j["params"]["polish_above"].get<double>(), 3.0);
   EXPECT_EQ(j["params"]["polish_iterations"].get<int>(), 150);
   EXPECT_EQ(j["params"]["polish_replan_up_to"].get<long long>(), 4'000'000);
+  EXPECT_EQ(j["params"]["polish_retry_neighborhood"].get<int>(), 4);
   EXPECT_FALSE(j["metrics"]["polish"]["replan"]["used"].get<bool>());  // not staged
   const auto& p = j["metrics"]["polish"];
   EXPECT_TRUE(p["used"].get<bool>());
@@ -111,6 +112,7 @@ TEST(CliPlan, PolishIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(test::run_cli(run + " --polish-above -1").code, 2);
   EXPECT_EQ(test::run_cli(run + " --polish-iterations 0").code, 2);
   EXPECT_EQ(test::run_cli(run + " --polish-replan-up-to -1").code, 2);
+  EXPECT_EQ(test::run_cli(run + " --polish-retry-neighborhood -1").code, 2);
 }
 
 TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {

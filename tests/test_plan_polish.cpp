@@ -87,6 +87,50 @@ TEST(PlanPolish, LeavesAPlanNearTheBoundAlone) {
   EXPECT_EQ(res.solution.paths, raw.solution.paths);
 }
 
+// Stress seed 984 (tests/data/stress-984.*): 9 robots on a 29x4 ring with two shelf rows, with
+// the stress run's rho, headway and k. The finishing search's plan is 64x the lower bound, and
+// 200 neighbourhoods of 8 of its 9 robots keep none of their proposals; 200 more of 4 robots take
+// it to 5.4x (measured: 6,208 -> 527, bound 97).
+TEST(PlanPolish, RetriesAPlanStillLongWithSmallerNeighbourhoods) {
+  const testutil::DataInstance d = testutil::data_instance("stress-984.map", "stress-984.scen", 9);
+  PlanOptions opt;
+  opt.rho = 0.1252;
+  opt.headway = 2;
+  opt.router.k = 2;
+  opt.time_limit_s = 120;
+  opt.tail.enabled = false;
+  opt.polish.retry_neighborhood = 0;
+  const PlanResult once = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(once.status, PlanStatus::kSolved) << once.message;
+  testutil::expect_valid_plan(d.bg.graph, d.inst, once.solution);
+  EXPECT_EQ(once.metrics.polish.iterations, 200u);
+  EXPECT_EQ(once.metrics.polish.accepted, 0u);
+  EXPECT_GT(once.metrics.flowtime, 50 * once.metrics.lower_bound);
+
+  opt.polish.retry_neighborhood = 4;
+  const PlanResult res = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  testutil::expect_valid_plan(d.bg.graph, d.inst, res.solution);
+  EXPECT_TRUE(res.metrics.validated);
+  const ImproveReport& p = res.metrics.polish;
+  EXPECT_EQ(p.iterations, 400u);
+  EXPECT_GT(p.accepted, 0u);
+  EXPECT_EQ(p.accepted, p.accepted_by[0] + p.accepted_by[1] + p.accepted_by[2]);
+  EXPECT_EQ(p.flowtime_before, once.metrics.flowtime);
+  EXPECT_EQ(p.flowtime_after, res.metrics.flowtime);
+  EXPECT_EQ(p.trace.back().second, res.metrics.flowtime);
+  EXPECT_LT(res.metrics.flowtime, 6 * res.metrics.lower_bound);
+  EXPECT_EQ(solve(d.bg, d.inst, opt).solution.paths, res.solution.paths);
+
+  // The retry follows the fleet rule with its own size: 8 neighbourhoods of 2 robots do not
+  // cover 9 robots twice (18 > 16), 8 of 3 do (18 <= 24).
+  opt.polish.iterations = 8;
+  opt.polish.retry_neighborhood = 2;
+  EXPECT_EQ(solve(d.bg, d.inst, opt).metrics.polish.iterations, 8u);
+  opt.polish.retry_neighborhood = 3;
+  EXPECT_EQ(solve(d.bg, d.inst, opt).metrics.polish.iterations, 16u);
+}
+
 // warehouse-10-20-10-2-1, random-1, N = 500 (robots x free cells 2,849,500, under the bound):
 // staged first, then replanned from the staged plan's first half by default. Measured:
 // 77,751 -> 57,451 (1.42x the lower bound of 40,358).

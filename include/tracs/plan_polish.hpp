@@ -38,6 +38,9 @@ struct PolishOptions {
   double above = 3.0;                    // runs when flowtime > above x the lower bound (<= 0: never)
   std::size_t iterations = 200;          // neighbourhoods (deterministic: no time bound but the deadline)
   std::size_t replan_up_to = 4'000'000;  // robots x free cells (0: never replans)
+  // A plan still above the factor after them gets as many neighbourhoods again of this many
+  // robots (0: none), on fleets they cover twice as well.
+  std::size_t retry_neighborhood = 4;
 };
 
 // True when the polish replans a staged plan of `robots` on `grid` (PolishOptions::replan_up_to).
@@ -53,7 +56,8 @@ bool flowtime_above_bound(const Grid& grid, const Instance& inst, std::int64_t f
 // `paths`: a solved `stay` plan; `finish[i]`: robot i's finish step in it; `first_half`: where
 // staging made it, its first half (as for improve_plan()), else null. A plan above the factor,
 // on a fleet small enough (above), gets `options`' iterations of improve_plan() with `search`'s
-// neighbourhood size, search bound and seed (one searcher). Else a staged plan where
+// neighbourhood size, search bound and seed (one searcher), and when it is still above the factor
+// as many more of `options.retry_neighborhood` robots. Else a staged plan where
 // polish_replans() is replanned from its first half. The report's `used` says whether either
 // ran (`iterations` > 0 or `replan.used` says which).
 ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
