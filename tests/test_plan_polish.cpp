@@ -1,5 +1,6 @@
-// The bounded polish of long stay plans (plan_polish.hpp): when it runs, what it gains on a plan
-// the finishing search left long, and that it is the same plan every time. Every plan goes
+// The bounded polish of stay plans (plan_polish.hpp): when it runs, what it gains on a plan the
+// finishing search left long (and with its retry of smaller neighbourhoods), the replanning of a
+// staged plan from its first half, and that it is the same plan every time. Every plan goes
 // through the validator and check_plan.
 #include <gtest/gtest.h>
 
