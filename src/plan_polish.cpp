@@ -55,7 +55,6 @@ ImproveReport polish_plan(const RoutingGraph& graph, const Instance& inst,
   ImproveOptions o = search;
   o.time_s = 0;  // bounded by count alone, so that the plan is the same on any host
   o.threads = 1;
-  o.replan_first_half = false;
   const std::int64_t flowtime = std::accumulate(finish.begin(), finish.end(), std::int64_t{0});
   const auto covered = [&](std::size_t neighborhood) {
     return neighborhood > 0 && 2 * inst.size() <= options.iterations * neighborhood;
