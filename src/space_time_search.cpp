@@ -2,6 +2,7 @@
 #include "space_time_search.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace tracs::improve_detail {
 namespace {
@@ -52,6 +53,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
                            std::int32_t goal, const SearchLimits& limits, DensePath& out, std::int32_t from) {
   nodes_.clear();
   open_.clear();
+  focal_.clear();
   clear_nodes();
   expanded_ = 0;
   const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
@@ -68,12 +70,36 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   // finds the way in far sooner than waiting anywhere (random-1, N = 1000, 3,000
   // neighbourhoods: 1.55-1.58x the lower bound against 1.66-1.73x by the later step alone).
   const auto later = [](const Open& a, const Open& b) { return a.key != b.key ? a.key > b.key : a.t < b.t; };
+  const bool widen = limits.widen_after > 0;
+  // f up to `bound` goes to focal_ (exact: all of it, in open_'s order).
+  std::int32_t bound = widen ? -1 : std::numeric_limits<std::int32_t>::max();
+  std::size_t bound_from = 0;  // expanded_ when the bound was set
+  const auto f_part = [](const Open& o) { return static_cast<std::int32_t>(o.key >> 32); };
+  const auto to_focal = [&](Open o) {
+    if (widen) o.key = o.key << 32 | o.key >> 32;  // h above, f below
+    focal_.push_back(o);
+    std::push_heap(focal_.begin(), focal_.end(), later);
+  };
   // A new node for (v, k) at step t, onto the open list.
   const auto enqueue = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
     nodes_.push_back({v, k, t, parent, false});
     const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[static_cast<std::size_t>(v)];
-    open_.push_back({key, t, static_cast<std::int32_t>(nodes_.size() - 1)});
+    const Open o{key, t, static_cast<std::int32_t>(nodes_.size() - 1)};
+    if (f_part(o) <= bound) {
+      to_focal(o);
+      return;
+    }
+    open_.push_back(o);
     std::push_heap(open_.begin(), open_.end(), later);
+  };
+  const auto raise = [&](std::int32_t to) {
+    bound = to;
+    bound_from = expanded_;
+    while (!open_.empty() && f_part(open_.front()) <= bound) {
+      std::pop_heap(open_.begin(), open_.end(), later);
+      to_focal(open_.back());
+      open_.pop_back();
+    }
   };
   // (v, k) reached at step t, kept when no node reached it as early.
   const auto push = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
@@ -87,10 +113,16 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     enqueue(v, k, t, parent);
   };
   push(start, static_cast<std::int32_t>(occ.first_after(start, from)), from, -1);
-  while (!open_.empty() && expanded_ < limits.max_expansions) {
-    std::pop_heap(open_.begin(), open_.end(), later);
-    const Open top = open_.back();
-    open_.pop_back();
+  while (expanded_ < limits.max_expansions) {
+    if (focal_.empty()) {
+      if (open_.empty()) break;
+      raise(f_part(open_.front()));
+    } else if (widen && expanded_ - bound_from >= limits.widen_after) {
+      raise(bound == std::numeric_limits<std::int32_t>::max() ? bound : bound + 1);
+    }
+    std::pop_heap(focal_.begin(), focal_.end(), later);
+    const Open top = focal_.back();
+    focal_.pop_back();
     const Node n = nodes_[static_cast<std::size_t>(top.node)];
     if (n.dead) continue;
     const Stays& here = occ.stays(n.v);

@@ -60,6 +60,14 @@ inline std::optional<DensePath> dense_path(const Grid& grid, const MoveTable& mo
 struct SearchLimits {
   std::int32_t horizon = 0;        // the path may not end after this step
   std::size_t max_expansions = 0;  // states expanded before the search gives up
+  // 0: the fastest path (A* order). Else bounded-suboptimal, in the manner of a focal search:
+  // the states whose f is within a bound are expanded nearest the goal first, and after every
+  // `widen_after` expansions that have not found the goal the bound rises by one step.
+  // While the goal is taken until late, every state that can still arrive by then ties, and the
+  // exact search expands them all (17,222 of one search's 17,936 states at one f) before it
+  // tries a later arrival; widening tries it after a few. The path found ends at most
+  // expanded / widen_after steps after the fastest one.
+  std::size_t widen_after = 0;
 };
 
 class SpaceTimeSearch {
@@ -90,7 +98,10 @@ class SpaceTimeSearch {
 
   const MoveTable* moves_;
   std::vector<Node> nodes_;
-  std::vector<Open> open_;  // a heap: lowest f first, then lowest h, then the later step
+  // Two heaps, one order, when exact: lowest f first, then lowest h, then the later step; all
+  // states go to focal_. Widening: open_ holds the states above the bound in that order, focal_
+  // those within it, lowest h first, then lowest f, then the later step.
+  std::vector<Open> open_, focal_;
   // Per cell, a list of the intervals reached in this search (a search touches only a few of
   // a cell's intervals): head_[v] is valid when stamp_[v] == search_.
   struct Entry {

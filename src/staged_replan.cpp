@@ -74,7 +74,9 @@ class Replanner {
   bool replan(std::int32_t r, DensePath& path);
   bool direct(std::int32_t r, DensePath& out);
   bool via_first_half(std::int32_t r, DensePath& out);
-  SearchLimits search_limits() const { return {limits_.horizon, limits_.max_expansions}; }
+  SearchLimits search_limits() const {
+    return {limits_.horizon, limits_.max_expansions, limits_.widen_after};
+  }
   bool out_of_time() const { return limits_.time_up && limits_.time_up(); }
 
   const RoutingGraph& graph_;

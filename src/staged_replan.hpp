@@ -32,6 +32,7 @@ namespace tracs::improve_detail {
 struct ReplanLimits {
   std::int32_t horizon = 0;        // no path may end after this step
   std::size_t max_expansions = 0;  // per search
+  std::size_t widen_after = 0;     // SearchLimits::widen_after of each search
   int rounds = 8;                  // of robots replanned around staged paths
   std::function<bool()> time_up;   // polled per robot; true ends the phase, the plan unchanged
   // Milliseconds the first pass may take (0: no bound); every 64 robots, and after every robot

@@ -1,9 +1,11 @@
 // Safe-interval search for one robot among fixed paths (src/space_time_search.hpp), the low
 // level of plan improvement: exact paths on a tiny corridor, where the only way through is a
-// long wait next to a cell that other robots cross every other step.
+// long wait next to a cell that other robots cross every other step; and the widening bound on
+// a room whose goal can be entered only late.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "occupancy_table.hpp"
@@ -82,6 +84,73 @@ TEST_F(BusyCorridor, DistanceTablesCountAsMadeOnceStartedAndKept) {
   dist.set_memory_bound(1);  // no table kept: each one is a scratch table
   EXPECT_EQ(dist.table(1)[static_cast<std::size_t>(id(7, 0))], 7U);
   EXPECT_FALSE(dist.has_table(1));
+}
+
+// A 30x30 open room whose far corner G, the goal, is held until step 59, while both cells next
+// to it are held until step 64: the goal is free from 60 but can be entered only at 66. Every
+// state of the room ties at f = 60 (it could still arrive by then), so the fastest-path search
+// expands the whole room before it tries a later arrival; widening, after a few expansions,
+// goes on to the later arrivals nearest the goal first.
+class LateGoal : public ::testing::Test {
+ protected:
+  LateGoal() : grid(room()), graph(open_graph(grid)), moves(graph), occ(moves.size()) {
+    hold(0, {29, 29}, 60);  // G, steps 0..59
+    hold(1, {28, 29}, 65);  // its neighbours, steps 0..64
+    hold(2, {29, 28}, 65);
+  }
+  static Grid room() {
+    std::vector<std::string> rows(30, std::string(30, '.'));
+    rows.push_back(std::string(30, '@'));
+    rows.push_back(std::string(30, '.'));  // the holders' homes, walled off
+    return testutil::grid_from(rows);
+  }
+  std::int32_t id(int x, int y) const { return moves.id(grid.cell({x, y})); }
+  // Robot r on `at` for steps 0..steps-1, then at home for good.
+  void hold(std::int32_t r, Point at, int steps) {
+    DensePath p(static_cast<std::size_t>(steps), id(at.x, at.y));
+    p.push_back(id(r, 31));
+    occ.add(r, p);
+  }
+  std::size_t plan(std::size_t widen_after, DensePath& out) {
+    GoalDistances dist(moves, std::vector<std::int32_t>{id(29, 29)});
+    SpaceTimeSearch search(moves);
+    const SearchLimits limits{1000, 100'000, widen_after};
+    EXPECT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(29, 29), limits, out));
+    return search.expanded();
+  }
+
+  Grid grid;
+  RoutingGraph graph;
+  MoveTable moves;
+  OccupancyTable occ;
+};
+
+TEST_F(LateGoal, WideningFindsTheLateArrivalWithoutExpandingTheRoom) {
+  DensePath exact, widened;
+  const std::size_t all = plan(0, exact);
+  EXPECT_EQ(exact.size(), 67U);  // on the goal at step 66, the earliest it can be entered
+  EXPECT_GE(all, 850U);          // about every cell of the room
+  const std::size_t few = plan(50, widened);
+  EXPECT_LT(few * 2, all);
+  // At most one step later per 50 expansions; here it is no later at all.
+  EXPECT_LE(widened.size(), exact.size() + few / 50);
+  EXPECT_EQ(widened.size(), exact.size());
+  for (const DensePath* p : {&exact, &widened}) {
+    EXPECT_EQ(p->front(), id(0, 0));
+    EXPECT_EQ(p->back(), id(29, 29));
+    EXPECT_TRUE(occ.fits(*p));
+  }
+}
+
+TEST_F(BusyCorridor, WideningKeepsTheOnlyWayThrough) {
+  // The corridor has one way: widened or not, the same wait and the same path.
+  GoalDistances dist(moves, std::vector<std::int32_t>{id(7, 0)});
+  SpaceTimeSearch search(moves);
+  DensePath exact, widened;
+  ASSERT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{1000, 10'000}, exact));
+  ASSERT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{1000, 10'000, 1}, widened));
+  EXPECT_EQ(widened, exact);
+  EXPECT_FALSE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{25, 10'000, 1}, widened));
 }
 
 }  // namespace

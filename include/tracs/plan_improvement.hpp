@@ -31,6 +31,12 @@ struct ImproveOptions {
   // One robot's search gives up after expanding this many states (warehouse-10-20-10-2-1, N = 1000,
   // random-1, 5 s: 1.47x the lower bound with 2,500 or 5,000, 1.56x with 10,000).
   std::size_t max_expansions = 5000;
+  // The robots' searches, here and in the replanning, go bounded-suboptimal after this many
+  // expansions, allowing one step later per as many more (0: always the fastest path; see
+  // SearchLimits in src/space_time_search.hpp). warehouse-10-20-10-2-1, N = 1000, random-1..5:
+  // the replanning expands 33% fewer states for a flowtime within 0.1% (639,476 -> 639,882 in
+  // all), and 1,000 neighbourhoods end 0.5% shorter in about 10% less time.
+  std::size_t widen_after = 1000;
   std::uint64_t seed = 0;
   // Searchers replanning at once, in rounds: each round a few neighbourhoods per searcher,
   // the gains taken in order where they still fit (1: the plain loop).
