@@ -192,9 +192,10 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
                  "states one robot's search in --improve may expand before it gives up")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
       ->capture_default_str();
-  cmd.add_option("--improve-widen-after", args.options.improvement.widen_after,
-                 "expansions after which a robot's search in --improve (and the polish) accepts arriving "
-                 "one step later than the fastest, again after each as many more (0: the fastest path)")
+  cmd.add_option("--improve-replan-widen-after", args.options.improvement.replan_widen_after,
+                 "expansions after which a robot's search in the replanning (--improve-replan, and the "
+                 "polish's) accepts arriving one step later than the fastest, again after each as many "
+                 "more (0: the fastest path)")
       ->check(unsigned_integer())
       ->capture_default_str();
   cmd.add_option("--improve-seed", args.options.improvement.seed, "seed of --improve's random choices")

@@ -276,7 +276,7 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     const bool old_fits = shorter_only && occ_.fits(paths_[r]);
     const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
     if (bound >= lb_[r]) {
-      const SearchLimits limits{bound, max_expansions, options_.widen_after};
+      const SearchLimits limits{bound, max_expansions};
       found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       last_expanded_ += search_.expanded();
     }

@@ -246,7 +246,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"improve_iterations", o.improvement.iterations},
           {"improve_neighborhood", o.improvement.neighborhood},
           {"improve_max_expansions", o.improvement.max_expansions},
-          {"improve_widen_after", o.improvement.widen_after},
+          {"improve_replan_widen_after", o.improvement.replan_widen_after},
           {"improve_seed", o.improvement.seed},
           {"improve_threads", o.improvement.threads},
           {"improve_replan", o.improvement.replan_first_half},

@@ -118,8 +118,7 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
   if (!uneven) return done();
   report.used = true;
   const MoveTable moves(graph);
-  ImproveOptions lns_options;   // Lns keeps a reference: it lives as long as the searcher
-  lns_options.widen_after = 0;  // the late robots' fastest paths: the pass is about them
+  ImproveOptions lns_options;  // Lns keeps a reference: it lives as long as the searcher
   lns_options.max_expansions =
       options.max_expansions > 0 ? options.max_expansions
                                  : std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));

@@ -121,7 +121,7 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   const auto r = test::run_cli(
       "plan --map " + kMap + " --scen " + kScen +
       " -N 400 --improve-iterations 40 --improve-seed 3 --improve-threads 2 --improve-max-expansions 3000 "
-      "--improve-widen-after 500 --tail off --json " +
+      "--improve-replan-widen-after 500 --tail off --json " +
       js);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("_of_40_kept"), std::string::npos) << r.output;
@@ -132,7 +132,7 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
   EXPECT_EQ(j["params"]["improve_threads"].get<int>(), 2);
   EXPECT_EQ(j["params"]["improve_s"].get<double>(), 0.0);  // iterations alone: no time bound
   EXPECT_EQ(j["params"]["improve_max_expansions"].get<int>(), 3000);
-  EXPECT_EQ(j["params"]["improve_widen_after"].get<int>(), 500);
+  EXPECT_EQ(j["params"]["improve_replan_widen_after"].get<int>(), 500);
   const auto& m = j["metrics"]["improve"];
   EXPECT_TRUE(m["used"].get<bool>());
   EXPECT_EQ(m["iterations"].get<int>(), 40);
@@ -155,7 +155,9 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
             2);
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 0").code, 2);
   EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-threads 0").code, 2);
-  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-widen-after -1").code, 2);
+  EXPECT_EQ(
+      test::run_cli("plan --map " + kMap + " --random 5 --improve 1 --improve-replan-widen-after -1").code,
+      2);
 }
 
 // Roughened stress seed 4797: every attempt and the search from the starts (here bounded by

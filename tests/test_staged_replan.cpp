@@ -125,7 +125,7 @@ TEST(StagedReplan, ReplansTheStagedDenseFleetThroughThePlanner) {
   PlanOptions opt = fleet.options;
   opt.improve = true;
   opt.improvement = replan_only();
-  opt.improvement.widen_after = 0;  // the fastest paths: with widening no robot needs its holding cell
+  opt.improvement.replan_widen_after = 0;  // the fastest paths: with widening no robot needs its holding cell
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   const ReplanReport& r = res.metrics.improve.replan;

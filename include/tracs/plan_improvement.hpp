@@ -31,12 +31,6 @@ struct ImproveOptions {
   // One robot's search gives up after expanding this many states (warehouse-10-20-10-2-1, N = 1000,
   // random-1, 5 s: 1.47x the lower bound with 2,500 or 5,000, 1.56x with 10,000).
   std::size_t max_expansions = 5000;
-  // The robots' searches, here and in the replanning, go bounded-suboptimal after this many
-  // expansions, allowing one step later per as many more (0: always the fastest path; see
-  // SearchLimits in src/space_time_search.hpp). warehouse-10-20-10-2-1, N = 1000, random-1..5:
-  // the replanning expands 33% fewer states for a flowtime within 0.1% (639,476 -> 639,882 in
-  // all), and 1,000 neighbourhoods end 0.5% shorter in about 10% less time.
-  std::size_t widen_after = 1000;
   std::uint64_t seed = 0;
   // Searchers replanning at once, in rounds: each round a few neighbourhoods per searcher,
   // the gains taken in order where they still fit (1: the plain loop).
@@ -47,6 +41,14 @@ struct ImproveOptions {
   // it would take more than `replan_share` of the time (large fleets).
   bool replan_first_half = true;
   double replan_share = 0.8;
+  // The replanning's searches go bounded-suboptimal after this many expansions, allowing one
+  // step later per as many more (0: the fastest paths; SearchLimits in
+  // src/space_time_search.hpp). warehouse-10-20-10-2-1, N = 1000, random-1..5: 33% fewer states
+  // for a flowtime within 0.1% (639,466 -> 639,882 in all). The neighbourhoods' searches stay
+  // exact: widened there too, 1,000 neighbourhoods ended 0.5% shorter on those five, but on the
+  // stress runs with `--improve-iterations 50` three plans came out 19-98% longer (the tail
+  // shortening after them no longer found its way), +3.2% over all 338.
+  std::size_t replan_widen_after = 1000;
 };
 
 // The replanning from a staged plan's first half (ImproveOptions::replan_first_half).
