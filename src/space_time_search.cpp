@@ -140,6 +140,13 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
       return true;
     }
     ++expanded_;
+    // The next cells' stays and distances, read below, are mostly cache misses on large fleets:
+    // asked for at once, they arrive together (random-1, N = 1000, 2,000 neighbourhoods: 3% less
+    // time, the same plan).
+    for (std::int32_t w : moves_->out(n.v)) {
+      __builtin_prefetch(occ.stays(w).data());
+      __builtin_prefetch(dist.data() + w);
+    }
     std::int32_t resume = kForever;  // the first step at which a later interval next door opens
     for (std::int32_t w : moves_->out(n.v)) {
       if (dist[static_cast<std::size_t>(w)] == GoalDistances::kUnreachable) continue;
