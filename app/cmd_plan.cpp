@@ -38,6 +38,7 @@ struct PlanArgs {
   std::string prioritized = "on";
   std::string improve_replan = "on";
   std::string tail = "on";
+  std::string tail_beyond_last = "on";
   PlanOptions options;
   std::string text_out;
   std::string json_out;
@@ -97,6 +98,7 @@ int run_plan(PlanArgs& args) {
   args.options.prioritize = args.prioritized == "on";
   args.options.improvement.replan_first_half = args.improve_replan == "on";
   args.options.tail.enabled = args.tail == "on";
+  args.options.tail.beyond_last = args.tail_beyond_last == "on";
   if (deadline.time_up()) return time_limit_before_planning(args, "loading the inputs", start);
   const BuiltGraph built = build_routing_graph(grid, {}, &deadline);
   if (built.report.interrupted) {
@@ -237,6 +239,11 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
   cmd.add_option("--tail", args.tail,
                  "stay: replan the robots that finish last while that ends the plan earlier, when the last "
                  "finishes more than --tail-ratio times later than the median robot")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--tail-beyond-last", args.tail_beyond_last,
+                 "--tail: when the last robot cannot end earlier, go on with the other robots finishing far "
+                 "late (none then ends after it)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd.add_option("--tail-ratio", args.options.tail.ratio,

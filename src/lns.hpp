@@ -75,6 +75,8 @@ class Lns {
   // left out) and lowers the flowtime; otherwise leaves everything as it was.
   bool try_commit(std::span<const std::int32_t> group, std::span<const DensePath> fresh);
   const DensePath& path(std::int32_t r) const { return paths_[static_cast<std::size_t>(r)]; }
+  // The last step a path that replan() makes may end on (at most the one given at construction).
+  void set_horizon(std::int32_t horizon) { horizon_ = horizon; }
   std::int32_t finish(std::int32_t r) const { return static_cast<std::int32_t>(paths_[r].size()) - 1; }
   // Robot a, the robots that cross its goal last, then those standing on one of its shortest
   // routes when it would pass there (ties at random), up to `size` robots (0: the

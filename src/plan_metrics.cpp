@@ -261,6 +261,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"tail_neighborhood", o.tail.neighborhood},
           {"tail_late_group", o.tail.late_group},
           {"tail_max_expansions", o.tail.max_expansions},
+          {"tail_beyond_last", o.tail.beyond_last},
           {"tail_seed", o.tail.seed},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},

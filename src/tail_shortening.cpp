@@ -37,6 +37,18 @@ std::int32_t last_robot(const Lns& lns, std::size_t n) {
   return last;
 }
 
+// The latest robot not marked in `stuck` of those finishing more than 1.5 times after step
+// `late_after`, -1 when there is none.
+std::int32_t far_late_robot(const Lns& lns, const std::vector<std::uint8_t>& stuck, std::int64_t late_after) {
+  std::int32_t far = -1;
+  for (std::int32_t x = 0; x < static_cast<std::int32_t>(stuck.size()); ++x) {
+    if (stuck[static_cast<std::size_t>(x)] || 2 * static_cast<std::int64_t>(lns.finish(x)) <= 3 * late_after)
+      continue;
+    if (far < 0 || lns.finish(x) > lns.finish(far)) far = x;
+  }
+  return far;
+}
+
 // The robots that finish after step `after`, latest first, at most `cap` of them.
 std::vector<std::int32_t> late_group(const Lns& lns, std::size_t n, std::int64_t after, std::size_t cap) {
   std::vector<std::int32_t> late;
@@ -122,8 +134,8 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
   lns_options.max_expansions =
       options.max_expansions > 0 ? options.max_expansions
                                  : std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
-  Lns lns(graph.grid(), moves, inst, lns_options, improve_detail::search_horizon(stop), options.seed,
-          kDistanceBytes);
+  const std::int32_t horizon = improve_detail::search_horizon(stop);
+  Lns lns(graph.grid(), moves, inst, lns_options, horizon, options.seed, kDistanceBytes);
   if (!lns.load(paths, inst, stop)) {
     report.cut_short = stop != nullptr && stop->time_up();
     return done();
@@ -137,10 +149,17 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
       report.cut_short = true;
       break;
     }
-    const std::int32_t r = last_robot(lns, inst.size());
-    if (stuck[static_cast<std::size_t>(r)]) break;
+    const std::int32_t last = last_robot(lns, inst.size());
+    std::int32_t r = last;
+    if (stuck[static_cast<std::size_t>(r)]) {
+      r = options.beyond_last ? far_late_robot(lns, stuck, late_after) : -1;
+      if (r < 0) break;
+    }
+    // Beyond the last robot, no path may end after it: the makespan never grows.
+    lns.set_horizon(r == last ? horizon : std::min(horizon, lns.finish(last)));
     if (move_earlier(lns, r, inst.size(), late_after, options, report)) {
       ++report.shortened;
+      std::fill(stuck.begin(), stuck.end(), 0);  // the way may be free now for those tried before
     } else {
       stuck[static_cast<std::size_t>(r)] = 1;
     }

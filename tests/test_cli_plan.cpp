@@ -64,6 +64,7 @@ TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
   EXPECT_TRUE(t["used"].get<bool>());
   EXPECT_LE(t["searches"].get<int>(), 16);
   EXPECT_TRUE(j["params"]["tail_late_group"].get<bool>());
+  EXPECT_TRUE(j["params"]["tail_beyond_last"].get<bool>());
   EXPECT_LE(t["late_kept"].get<int>(), t["shortened"].get<int>());
   EXPECT_EQ(j["metrics"]["makespan"].get<long long>(), t["makespan_after"].get<long long>());
   EXPECT_EQ(j["metrics"]["flowtime"].get<long long>(), t["flowtime_after"].get<long long>());
@@ -77,6 +78,15 @@ TEST(CliPlan, TailIsRecordedAndCanBeTurnedOff) {
   ASSERT_EQ(off.code, 0) << off.output;
   EXPECT_NE(off.output.find("tail=unused"), std::string::npos) << off.output;
   EXPECT_NE(test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 20 --tail-ratio -1").code, 0);
+  const std::string js2 = dir.path("q.json");
+  ASSERT_EQ(
+      test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 20 --tail-beyond-last off --json " + js2)
+          .code,
+      0);
+  std::ifstream in2(js2);
+  EXPECT_FALSE(nlohmann::json::parse(in2)["params"]["tail_beyond_last"].get<bool>());
+  EXPECT_EQ(test::run_cli("plan --map " + kMap + " --scen " + kScen + " -N 20 --tail-beyond-last maybe").code,
+            2);
 }
 
 // Stress seed 1956, whose finishing search leaves a plan at 80x the lower bound (test_plan_polish.cpp).

@@ -100,8 +100,10 @@ TEST(TailShortening, ReplansTheLateRobotsTogether) {
   EXPECT_EQ(paths[0], (std::vector<Cell>{a(0), a(1), a(2), a(3), a(4)}));
   EXPECT_EQ(paths[1], (std::vector<Cell>{a(2), pocket}));
   expect_valid_stay_paths(g, paths);
-  // Without the late group nothing moves robot 0.
+  // Without the late group nothing moves robot 0 (nor, beyond it, robot 1 first: that frees
+  // robot 0's way too).
   o.late_group = false;
+  o.beyond_last = false;
   paths = given;
   const TailReport without = shorten_tail(g, instance_of(paths), paths, o);
   EXPECT_EQ(without.makespan_after, 11);
@@ -178,6 +180,7 @@ TEST(TailShortening, TheLateGroupOpensAPocketOfLateRobots) {
       testutil::data_instance("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-24.scen", 1000);
   PlanOptions without;
   without.tail.late_group = false;
+  without.tail.beyond_last = false;  // the far-late robots moved one by one open it too
   const PlanResult before = solve(data.bg, data.inst, without);
   ASSERT_EQ(before.status, PlanStatus::kSolved) << before.message;
   ASSERT_TRUE(before.metrics.tail.used);
@@ -192,6 +195,41 @@ TEST(TailShortening, TheLateGroupOpensAPocketOfLateRobots) {
   EXPECT_LT(t.flowtime_after, before.metrics.tail.flowtime_after);
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(data.bg.graph, data.inst, res.solution);
+}
+
+// Stress seed 1712 (tests/data/stress-1712.*): 74 robots on a 14x30 layout, with the stress
+// run's rho, headway and k. After the polish the last robot (step 138) cannot end earlier, alone
+// or in any group; the pass then moves the other robots that finish far late, none of them past
+// step 138, and that frees the last one's way (measured: makespan 138 -> 47, flowtime 2,000 ->
+// 1,616).
+TEST(TailShortening, GoesOnWithTheFarLateRobotsWhenTheLastIsStuck) {
+  const auto d = testutil::data_instance("stress-1712.map", "stress-1712.scen", 74);
+  PlanOptions opt;
+  opt.rho = 0.1576;
+  opt.headway = 2;
+  opt.router.k = 6;
+  opt.time_limit_s = 120;
+  opt.tail.beyond_last = false;
+  const PlanResult stuck = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(stuck.status, PlanStatus::kSolved) << stuck.message;
+  testutil::expect_valid_plan(d.bg.graph, d.inst, stuck.solution);
+  const TailReport& s = stuck.metrics.tail;
+  ASSERT_TRUE(s.used);
+  EXPECT_EQ(s.shortened, 0U);
+  EXPECT_EQ(s.makespan_after, s.makespan_before);
+
+  opt.tail.beyond_last = true;
+  const PlanResult res = solve(d.bg, d.inst, opt);
+  ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+  EXPECT_TRUE(res.metrics.validated);
+  testutil::expect_valid_plan(d.bg.graph, d.inst, res.solution);
+  const TailReport& t = res.metrics.tail;
+  EXPECT_EQ(t.makespan_before, s.makespan_before);
+  EXPECT_GT(t.shortened, 1U);
+  EXPECT_LT(2 * t.makespan_after, t.makespan_before);  // more than halved
+  EXPECT_LT(t.flowtime_after, s.flowtime_after);
+  EXPECT_EQ(res.metrics.makespan, t.makespan_after);
+  EXPECT_EQ(solve(d.bg, d.inst, opt).solution.paths, res.solution.paths);
 }
 
 }  // namespace

@@ -48,6 +48,15 @@ struct TailOptions {
   // (`ratio` times the median): the robots finishing after that step, latest first,
   // `neighborhood` and then twice as many of them, replanned together.
   bool late_group = true;
+  // When the last robot cannot be moved earlier: the latest of the robots finishing more than
+  // 1.5 times after the trigger's step that has not been tried in vain since a robot last moved
+  // is tried instead, its group's paths ending by the makespan, until none is left (session 29).
+  // A robot moved earlier can free the way for the last one, which is then tried again. Regular
+  // stress seeds 1-2,000: 23 plans shorter, none longer, 0.986x the flowtime over all solved
+  // plans, median makespan of the 23 0.43x (seed 1712: 1,770 -> 59); warehouse-20-40-10-2-1 at
+  // N = 500 and 1000 unchanged. For every late robot instead (not only the far ones): 117
+  // shorter, 0.977x, but warehouse-20-40 at N = 500 took 66-156 ms instead of 22-29 ms.
+  bool beyond_last = true;
   // States one search may expand before it gives up (0: the larger of 20,000 and four per
   // cell of the routing graph, the bound of the replanning in plan_improvement.hpp).
   std::size_t max_expansions = 0;
