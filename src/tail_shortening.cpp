@@ -159,7 +159,9 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
     lns.set_horizon(r == last ? horizon : std::min(horizon, lns.finish(last)));
     if (move_earlier(lns, r, inst.size(), late_after, options, report)) {
       ++report.shortened;
-      std::fill(stuck.begin(), stuck.end(), 0);  // the way may be free now for those tried before
+      // The way may be free now for those tried before (without beyond_last one stuck robot ends
+      // the pass, as it did before session 29).
+      if (options.beyond_last) std::fill(stuck.begin(), stuck.end(), 0);
     } else {
       stuck[static_cast<std::size_t>(r)] = 1;
     }
