@@ -37,13 +37,16 @@ std::int32_t last_robot(const Lns& lns, std::size_t n) {
   return last;
 }
 
-// The latest robot not marked in `stuck` of those finishing more than 1.5 times after step
-// `late_after`, -1 when there is none.
+// Robot r finishes far late: more than 1.5 times after step `late_after`.
+bool far_late(const Lns& lns, std::int32_t r, std::int64_t late_after) {
+  return 2 * static_cast<std::int64_t>(lns.finish(r)) > 3 * late_after;
+}
+
+// The latest far-late robot not marked in `stuck`, -1 when there is none.
 std::int32_t far_late_robot(const Lns& lns, const std::vector<std::uint8_t>& stuck, std::int64_t late_after) {
   std::int32_t far = -1;
   for (std::int32_t x = 0; x < static_cast<std::int32_t>(stuck.size()); ++x) {
-    if (stuck[static_cast<std::size_t>(x)] || 2 * static_cast<std::int64_t>(lns.finish(x)) <= 3 * late_after)
-      continue;
+    if (stuck[static_cast<std::size_t>(x)] || !far_late(lns, x, late_after)) continue;
     if (far < 0 || lns.finish(x) > lns.finish(far)) far = x;
   }
   return far;
@@ -80,7 +83,7 @@ bool group_moves_earlier(Lns& lns, std::int32_t r, std::vector<std::int32_t>& gr
 // makespan).
 bool late_robots_move_earlier(Lns& lns, std::int32_t r, std::size_t n, std::int64_t late_after,
                               const TailOptions& options, TailReport& report) {
-  if (!options.late_group || 2 * static_cast<std::int64_t>(lns.finish(r)) <= 3 * late_after) return false;
+  if (!options.late_group || !far_late(lns, r, late_after)) return false;
   const std::size_t size = std::max<std::size_t>(options.neighborhood, 1);
   for (const std::size_t cap : {size, 2 * size}) {  // the smaller group fits more often
     if (report.searches >= options.max_searches) return false;

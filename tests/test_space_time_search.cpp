@@ -41,10 +41,11 @@ class BusyCorridor : public ::testing::Test {
     occ.add(robot, holder);
   }
   std::int32_t id(int x, int y) const { return moves.id(grid.cell({x, y})); }
-  bool plan(std::int32_t horizon, DensePath& out) {
+  bool plan(std::int32_t horizon, DensePath& out, std::size_t widen_after = 0) {
     GoalDistances dist(moves, std::vector<std::int32_t>{id(7, 0)});
     SpaceTimeSearch search(moves);
-    return search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{horizon, 10'000}, out);
+    return search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{horizon, 10'000, widen_after},
+                       out);
   }
 
   Grid grid;
@@ -144,13 +145,11 @@ TEST_F(LateGoal, WideningFindsTheLateArrivalWithoutExpandingTheRoom) {
 
 TEST_F(BusyCorridor, WideningKeepsTheOnlyWayThrough) {
   // The corridor has one way: widened or not, the same wait and the same path.
-  GoalDistances dist(moves, std::vector<std::int32_t>{id(7, 0)});
-  SpaceTimeSearch search(moves);
   DensePath exact, widened;
-  ASSERT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{1000, 10'000}, exact));
-  ASSERT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{1000, 10'000, 1}, widened));
+  ASSERT_TRUE(plan(1000, exact));
+  ASSERT_TRUE(plan(1000, widened, 1));
   EXPECT_EQ(widened, exact);
-  EXPECT_FALSE(search.plan(occ, dist.table(0), id(0, 0), id(7, 0), SearchLimits{25, 10'000, 1}, widened));
+  EXPECT_FALSE(plan(25, widened, 1));
 }
 
 }  // namespace
