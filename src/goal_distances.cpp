@@ -86,32 +86,40 @@ void GoalDistances::reset(std::size_t i) {
   if (t.dist.empty()) return;
   --started_;
   t.dist.clear();  // keeps the capacity: a restart reuses it
-  t.queue.clear();
-  t.head = 0;
+  t.frontier.clear();
   t.heap.clear();
   t.settled.clear();
 }
 
 void GoalDistances::start(std::size_t i, Table& t) const {
   t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
-  t.queue.clear();
-  t.queue.reserve(static_cast<std::size_t>(moves_->size()));
-  t.head = 0;
   t.dist[goals_[i]] = 0;
-  t.queue.push_back(goals_[i]);
+  t.frontier.assign(1, goals_[i]);
 }
 
-// Goes on with the backward BFS until `until` is labelled or everything reachable is.
+// A table read lazily goes on from its frontier: through the shared queue, which stays warm,
+// for at least kChunk cells, so that a search stepping just past the labelled cells does not
+// copy the frontier in and out for every cell.
 void GoalDistances::run_bfs(Table& t, std::int32_t until) const {
-  while (t.head < t.queue.size() && (until < 0 || t.dist[until] == kUnreachable)) {
-    const std::int32_t u = t.queue[t.head++];
-    const std::uint32_t d = t.dist[u] + 1;
+  if (t.frontier.empty() || (until >= 0 && t.dist[until] != kUnreachable)) return;
+  constexpr std::size_t kChunk = 256;
+  // Every cell enters the queue once: room for all of them, written through a plain index.
+  queue_.resize(static_cast<std::size_t>(moves_->size()));
+  std::int32_t* q = queue_.data();
+  std::copy(t.frontier.begin(), t.frontier.end(), q);
+  std::uint32_t* dist = t.dist.data();
+  std::size_t head = 0, tail = t.frontier.size();
+  const std::uint8_t* wall = blocked_ != nullptr ? blocked_->data() : nullptr;
+  while (head < tail && (until < 0 || dist[until] == kUnreachable || head < kChunk)) {
+    const std::int32_t u = q[head++];
+    const std::uint32_t d = dist[u] + 1;
     for (std::int32_t p : moves_->in(u)) {
-      if (t.dist[p] != kUnreachable || walled(p)) continue;
-      t.dist[p] = d;
-      t.queue.push_back(p);
+      if (dist[p] != kUnreachable || (wall != nullptr && wall[p] != 0)) continue;
+      dist[p] = d;
+      q[tail++] = p;
     }
   }
+  t.frontier.assign(q + head, q + tail);
 }
 
 std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
@@ -126,17 +134,10 @@ std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
   return t.dist[v];
 }
 
-std::span<const std::uint32_t> GoalDistances::table(std::size_t i) {
+GoalDistances::Table& GoalDistances::open_table(std::size_t i) {
   Table& t = tables_[i];
-  if (goal_penalty_ > 0) {  // kept whatever the bound (no user needs it bounded)
-    get_weighted(i, -1);
-    return t.dist;
-  }
-  if (!t.dist.empty()) {
-    run_bfs(t, -1);
-    return t.dist;
-  }
-  if (scratch_owner_ == i) return scratch_.dist;
+  if (!t.dist.empty()) return t;
+  if (scratch_owner_ == i) return scratch_;
   const bool keep = max_bytes_ == 0 || bytes() + table_bytes() <= max_bytes_;
   Table& into = keep ? t : scratch_;
   if (keep) {
@@ -145,9 +146,23 @@ std::span<const std::uint32_t> GoalDistances::table(std::size_t i) {
     scratch_owner_ = i;
   }
   start(i, into);
-  run_bfs(into, -1);
-  if (keep) std::vector<std::int32_t>().swap(into.queue);  // a whole table needs no queue: half the memory
-  return into.dist;
+  return into;
+}
+
+std::span<const std::uint32_t> GoalDistances::table(std::size_t i) {
+  if (goal_penalty_ > 0) {  // kept whatever the bound (no user needs it bounded)
+    get_weighted(i, -1);
+    return tables_[i].dist;
+  }
+  Table& t = open_table(i);
+  run_bfs(t, -1);
+  return t.dist;
+}
+
+GoalDistances::Lazy GoalDistances::lazy(std::size_t i) {
+  if (goal_penalty_ > 0) return Lazy(table(i));
+  Table& t = open_table(i);
+  return {t.dist.data(), this, &t};
 }
 
 }  // namespace tracs

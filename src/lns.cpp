@@ -130,9 +130,9 @@ bool Lns::try_commit(std::span<const std::int32_t> group, std::span<const DenseP
   return fit;
 }
 
-std::span<const std::uint32_t> Lns::distances(std::int32_t r) {
-  const auto d = dist_.table(static_cast<std::size_t>(r));
-  lb_[r] = static_cast<std::int32_t>(d[static_cast<std::size_t>(paths_[r].front())]);
+GoalDistances::Lazy Lns::distances(std::int32_t r) {
+  const GoalDistances::Lazy d = dist_.lazy(static_cast<std::size_t>(r));
+  lb_[r] = static_cast<std::int32_t>(d.at(paths_[r].front()));
   exact_[r] = 1;
   return d;
 }
@@ -192,10 +192,10 @@ std::vector<std::int32_t> Lns::group_around(std::int32_t a, std::size_t size) {
   for (std::int32_t t = 0; group.size() < cap; ++t) {
     const std::int32_t o = occ_.occupant(v, t);
     if (o >= 0 && o != a) add(group, o, cap);
-    if (dist[static_cast<std::size_t>(v)] == 0) break;
+    if (dist.at(v) == 0) break;
     std::int32_t next = -1, ties = 0;
     for (std::int32_t w : moves_.out(v)) {  // a shortest next cell, ties at random
-      if (dist[static_cast<std::size_t>(w)] + 1 != dist[static_cast<std::size_t>(v)]) continue;
+      if (dist.at(w) + 1 != dist[v]) continue;
       if (rng_.below(static_cast<std::uint64_t>(++ties)) == 0) next = w;
     }
     v = next;

@@ -88,7 +88,7 @@ class Lns {
   static constexpr double kMinWeight = 0.01;
 
   // Robot r's distances to its goal, its lower bound made exact on the way.
-  std::span<const std::uint32_t> distances(std::int32_t r);
+  GoalDistances::Lazy distances(std::int32_t r);
   Rule pick_rule();
   std::vector<std::int32_t> neighbourhood(Rule rule);
   // Adds r to the group unless it is there, taken this round, or the group is full (`cap`

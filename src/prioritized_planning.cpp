@@ -58,7 +58,7 @@ class Prioritizer {
       }
       const std::int32_t r = order_[k];
       const auto i = static_cast<std::size_t>(r);
-      const bool found = search_.plan(occ_, dist_.table(i), starts_[i], goals_[i], limits, paths_[i]);
+      const bool found = search_.plan(occ_, dist_.lazy(i), starts_[i], goals_[i], limits, paths_[i]);
       report.expanded += search_.expanded();
       if (!found) break;
       occ_.add(r, paths_[i]);

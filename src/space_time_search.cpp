@@ -49,7 +49,7 @@ void SpaceTimeSearch::clear_nodes() {
   }
 }
 
-bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,
+bool SpaceTimeSearch::plan(const OccupancyTable& occ, const GoalDistances::Lazy& dist, std::int32_t start,
                            std::int32_t goal, const SearchLimits& limits, DensePath& out, std::int32_t from) {
   nodes_.clear();
   open_.clear();
@@ -57,13 +57,12 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   clear_nodes();
   expanded_ = 0;
   const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
-  if (dist[static_cast<std::size_t>(start)] == GoalDistances::kUnreachable || ready > limits.horizon)
-    return false;
+  if (dist.at(start) == GoalDistances::kUnreachable || ready > limits.horizon) return false;
   if (from < 0 || occ.occupant(start, from) >= 0) return false;
   // f: the earliest step the goal can be reached and kept from (v at t); consistent, as every
   // move takes a step and gets at most one cell closer.
   const auto f_of = [&](std::int32_t v, std::int32_t t) {
-    return std::max(t + static_cast<std::int32_t>(dist[static_cast<std::size_t>(v)]), ready);
+    return std::max(t + static_cast<std::int32_t>(dist[v]), ready);
   };
   // Ties: nearer the goal first, then the later step. While the goal is taken until `ready`
   // every state that can still make it ties at f = ready; going near the goal to wait there
@@ -83,7 +82,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
   // A new node for (v, k) at step t, onto the open list.
   const auto enqueue = [&](std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent) {
     nodes_.push_back({v, k, t, parent, false});
-    const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[static_cast<std::size_t>(v)];
+    const auto key = static_cast<std::uint64_t>(f_of(v, t)) << 32 | dist[v];
     const Open o{key, t, static_cast<std::int32_t>(nodes_.size() - 1)};
     if (f_part(o) <= bound) {
       to_focal(o);
@@ -149,7 +148,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, std::span<const std::uint3
     }
     std::int32_t resume = kForever;  // the first step at which a later interval next door opens
     for (std::int32_t w : moves_->out(n.v)) {
-      if (dist[static_cast<std::size_t>(w)] == GoalDistances::kUnreachable) continue;
+      if (dist.at(w) == GoalDistances::kUnreachable) continue;
       const Stays& there = occ.stays(w);
       // The first safe interval of w the robot can still get into from v. The later ones need a
       // longer wait on v: they come from the robot waiting on v (below), so that a busy cell's

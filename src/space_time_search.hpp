@@ -74,12 +74,13 @@ class SpaceTimeSearch {
  public:
   explicit SpaceTimeSearch(const MoveTable& moves) : moves_(&moves) {}
 
-  // dist[v]: allowed moves from v to the goal. Fills `out` (out[t], out.back() == goal) and
+  // dist.at(v): allowed moves from v to the goal (a whole table, or one labelled as the search
+  // asks). Fills `out` (out[t], out.back() == goal) and
   // returns true, or returns false when no path ends within the limits. The robot stands on
   // `start` at step `from` (the path's steps before it are `start` in `out`; the caller has
   // its own way there).
-  bool plan(const OccupancyTable& occ, std::span<const std::uint32_t> dist, std::int32_t start,
-            std::int32_t goal, const SearchLimits& limits, DensePath& out, std::int32_t from = 0);
+  bool plan(const OccupancyTable& occ, const GoalDistances::Lazy& dist, std::int32_t start, std::int32_t goal,
+            const SearchLimits& limits, DensePath& out, std::int32_t from = 0);
   std::size_t expanded() const { return expanded_; }
 
  private:

@@ -115,7 +115,7 @@ std::vector<std::int32_t> Replanner::order() const {
 
 bool Replanner::direct(std::int32_t r, DensePath& out) {
   const auto i = static_cast<std::size_t>(r);
-  return search_.plan(occ_, dist_.table(i), starts_[i], goals_[i], search_limits(), out);
+  return search_.plan(occ_, dist_.lazy(i), starts_[i], goals_[i], search_limits(), out);
 }
 
 // The first half to its end, then on from there once the search finds a way.
@@ -123,7 +123,7 @@ bool Replanner::via_first_half(std::int32_t r, DensePath& out) {
   const auto i = static_cast<std::size_t>(r);
   const DensePath& f = first_[i];
   const auto at = static_cast<std::int32_t>(f.size()) - 1;
-  if (!search_.plan(occ_, dist_.table(i), f.back(), goals_[i], search_limits(), out, at)) return false;
+  if (!search_.plan(occ_, dist_.lazy(i), f.back(), goals_[i], search_limits(), out, at)) return false;
   std::copy(f.begin(), f.end(), out.begin());
   return occ_.fits(out);  // the first half was in everyone's way until now: it fits, checked
 }

@@ -3,7 +3,9 @@
 // (conflicts, swaps, allowed moves, goal variant).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <string>
 #include <thread>
 
 #include "planner_test_util.hpp"
@@ -88,6 +90,40 @@ TEST(GoalDistances, WholeTablesMatchTheLazyOnesWithinAndPastTheMemoryBound) {
   EXPECT_EQ(whole.table(2)[static_cast<std::size_t>(moves.id(ring.cells[5]))], n - 1);
   EXPECT_EQ(whole.table(1)[static_cast<std::size_t>(moves.id(ring.cells[3]))], n - 1);
   EXPECT_EQ(whole.table(1)[static_cast<std::size_t>(moves.id(ring.cells[2]))], 0u);
+}
+
+TEST(GoalDistances, LazyReadsMatchTheWholeTablesInAnyOrder) {
+  // A 40x30 comb (1,200 cells, so a table's BFS stops and goes on many times): every row drives
+  // west into column 0, which drives north. Each cell has one way to a goal, so a cell the BFS
+  // lost on the way (stopping and going on) would read as unreachable. Cell (20,5) is walled:
+  // the cells east of it reach no goal.
+  const Grid grid = testutil::grid_from(std::vector<std::string>(30, std::string(40, '.')));
+  std::vector<std::uint8_t> mask(grid.size(), kWest);
+  for (int y = 0; y < 30; ++y) mask[at(grid, 0, y)] = kNorth;
+  const RoutingGraph g = RoutingGraph::from_moves(grid, mask);
+  const MoveTable moves(g);
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(moves.size()), 0);
+  blocked[moves.id(at(grid, 20, 5))] = 1;
+  const std::vector<std::int32_t> goals = {moves.id(at(grid, 0, 0)), moves.id(at(grid, 0, 10)),
+                                           moves.id(at(grid, 0, 20)), moves.id(at(grid, 0, 29))};
+  GoalDistances whole(moves, goals), lazy(moves, goals);
+  whole.set_blocked(&blocked);
+  lazy.set_blocked(&blocked);
+  lazy.set_memory_bound(2 * lazy.table_bytes());  // robots 2 and 3 take turns in the scratch table
+  Rng rng(7);
+  for (int k = 0; k < 4000; ++k) {  // robots interleaved, cells in random order
+    const std::size_t i = rng.below(goals.size());
+    const auto v = static_cast<std::int32_t>(rng.below(static_cast<std::uint64_t>(moves.size())));
+    ASSERT_EQ(lazy.lazy(i).at(v), whole.table(i)[static_cast<std::size_t>(v)]) << i << " " << v;
+  }
+  EXPECT_EQ(lazy.bytes(), 2 * lazy.table_bytes());
+  EXPECT_EQ(lazy.lazy(0).at(moves.id(at(grid, 39, 29))), 68u);
+  EXPECT_EQ(lazy.lazy(0).at(moves.id(at(grid, 25, 5))), GoalDistances::kUnreachable);  // walled off
+  EXPECT_EQ(lazy.lazy(1).at(moves.id(at(grid, 3, 4))), GoalDistances::kUnreachable);   // north of it
+  // A table read lazily, then whole: the same as one made whole at once.
+  const std::span<const std::uint32_t> t = lazy.table(1);
+  const std::span<const std::uint32_t> w = whole.table(1);
+  EXPECT_TRUE(std::equal(t.begin(), t.end(), w.begin(), w.end()));
 }
 
 TEST(GoalDistances, WholeTableWithAPenaltyAndAfterLazyQueries) {

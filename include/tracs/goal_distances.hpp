@@ -54,6 +54,37 @@ class GoalDistances {
   // (dist[v] == kUnreachable: no way). Valid until the next call for another robot when the
   // tables are past the memory bound.
   std::span<const std::uint32_t> table(std::size_t i);
+
+ private:
+  struct Table;
+
+ public:
+  // A robot's distances as a search reads them: at() returns a cell's distance from the table,
+  // going on with the backward BFS when the cell is not labelled yet; operator[] reads one
+  // that at() has returned before. The safe-interval searches of plan improvement read about
+  // 56-59% of a table (warehouse-10-20-10-2-1, N = 1000), so they need not run it to its end.
+  class Lazy {
+   public:
+    // A whole table (a span of table()'s kind): at() only reads.
+    Lazy(std::span<const std::uint32_t> whole) : dist_(whole.data()) {}  // NOLINT: a view of it
+    std::uint32_t at(std::int32_t v) const {
+      const std::uint32_t d = dist_[v];
+      return d != kUnreachable || table_ == nullptr ? d : owner_->label(*table_, v);
+    }
+    std::uint32_t operator[](std::int32_t v) const { return dist_[v]; }
+    const std::uint32_t* data() const { return dist_; }
+
+   private:
+    friend class GoalDistances;
+    Lazy(const std::uint32_t* dist, const GoalDistances* owner, Table* table)
+        : dist_(dist), owner_(owner), table_(table) {}
+    const std::uint32_t* dist_;
+    const GoalDistances* owner_ = nullptr;
+    Table* table_ = nullptr;
+  };
+  // Robot i's table, started if it was not, read through Lazy. Valid, like table(), until the
+  // next call for another robot when the tables are past the memory bound.
+  Lazy lazy(std::size_t i);
   // Tables that table() starts past `bytes` in all are not kept: one scratch table is filled
   // again per call (0, the default: no bound; with a goal penalty every table is kept). A 10k fleet on a
   // 143k-cell map would need 5.7 GB.
@@ -72,14 +103,23 @@ class GoalDistances {
  private:
   struct Table {
     std::vector<std::uint32_t> dist;
-    std::vector<std::int32_t> queue;  // BFS order (no penalty)
-    std::size_t head = 0;
+    // BFS (no penalty): the cells labelled but not yet expanded, in order; empty once the
+    // table is whole. The BFS itself runs in queue_, shared by all tables.
+    std::vector<std::int32_t> frontier;
     std::vector<std::uint64_t> heap;  // (distance << 32 | cell), Dijkstra (penalty)
     std::vector<std::uint8_t> settled;
   };
   std::uint32_t get_weighted(std::size_t i, std::int32_t v);
   void start(std::size_t i, Table& t) const;
-  void run_bfs(Table& t, std::int32_t until) const;  // until < 0: to the end
+  // Goes on with robot t's BFS until `until` is labelled (until < 0: to the end).
+  void run_bfs(Table& t, std::int32_t until) const;
+  std::uint32_t label(Table& t, std::int32_t v) const {
+    run_bfs(t, v);
+    return t.dist[static_cast<std::size_t>(v)];
+  }
+  // The table that table() or lazy() use for robot i: its own, or the scratch one past the
+  // memory bound; started when it was not.
+  Table& open_table(std::size_t i);
 
   const MoveTable* moves_;
   std::vector<std::int32_t> goals_;
@@ -91,7 +131,8 @@ class GoalDistances {
   std::vector<Table> tables_;
   std::size_t started_ = 0;
   std::size_t max_bytes_ = 0;
-  Table scratch_;  // table() past the memory bound
+  Table scratch_;                            // table() past the memory bound
+  mutable std::vector<std::int32_t> queue_;  // run_bfs()'s queue, of every table in turn
   std::size_t scratch_owner_ = static_cast<std::size_t>(-1);
 };
 
