@@ -92,9 +92,17 @@ void GoalDistances::reset(std::size_t i) {
 }
 
 void GoalDistances::start(std::size_t i, Table& t) const {
-  t.dist.assign(static_cast<std::size_t>(moves_->size()), kUnreachable);
+  const auto cells = static_cast<std::size_t>(moves_->size());
+  if (&t == &scratch_ && t.dist.size() == cells && 2 * scratch_labelled_.size() < cells) {
+    // The scratch table is filled again for robot after robot, mostly in part: clearing the
+    // cells it labelled costs less than clearing all of them (207x457, 7,500 robots).
+    for (const std::int32_t v : scratch_labelled_) t.dist[static_cast<std::size_t>(v)] = kUnreachable;
+  } else {
+    t.dist.assign(cells, kUnreachable);
+  }
   t.dist[goals_[i]] = 0;
   t.frontier.assign(1, goals_[i]);
+  if (&t == &scratch_) scratch_labelled_.assign(1, goals_[i]);
 }
 
 // A table read lazily goes on from its frontier: through the shared queue, which stays warm,
@@ -119,6 +127,7 @@ void GoalDistances::run_bfs(Table& t, std::int32_t until) const {
       q[tail++] = p;
     }
   }
+  if (&t == &scratch_) scratch_labelled_.insert(scratch_labelled_.end(), q + t.frontier.size(), q + tail);
   t.frontier.assign(q + head, q + tail);
 }
 

@@ -133,6 +133,8 @@ class GoalDistances {
   std::size_t max_bytes_ = 0;
   Table scratch_;                            // table() past the memory bound
   mutable std::vector<std::int32_t> queue_;  // run_bfs()'s queue, of every table in turn
+  // The cells the scratch table has labelled, to clear for its next robot.
+  mutable std::vector<std::int32_t> scratch_labelled_;
   std::size_t scratch_owner_ = static_cast<std::size_t>(-1);
 };
 
