@@ -92,10 +92,47 @@ class SpaceTimeSearch {
     std::uint64_t key;  // f above, h (moves left to the goal) below: one comparison for both
     std::int32_t t, node;
   };
+  // What plan() was asked, and the bound of its widening.
+  struct Query {
+    const OccupancyTable* occ = nullptr;
+    const GoalDistances::Lazy* dist = nullptr;
+    const std::uint32_t* d = nullptr;  // dist's table, for cells it has labelled
+    std::int32_t horizon = 0;          // SearchLimits::horizon
+    std::int32_t ready = 0;            // the earliest step the robot can park on its goal
+    bool widen = false;                // SearchLimits::widen_after > 0
+    std::int32_t bound = 0;            // states with f up to it go to focal_
+    std::size_t bound_from = 0;        // expanded_ when the bound was set
+  };
   // The node that reached (v, interval) earliest so far, -1 when none: a reference into the
   // table, valid until the next call.
   std::int32_t& node_at(std::int32_t v, std::int32_t interval);
   void clear_nodes();
+  // f: the earliest step the goal can be reached and kept from (v at t); consistent, as every
+  // move takes a step and gets at most one cell closer.
+  std::int32_t f_of(std::int32_t v, std::int32_t t) const {
+    return std::max(t + static_cast<std::int32_t>(q_.d[v]), q_.ready);
+  }
+  static std::int32_t f_part(const Open& o) { return static_cast<std::int32_t>(o.key >> 32); }
+  // The heaps' order, a after b: lowest f first, then nearest the goal, then the later step.
+  // While the goal is taken until `ready` every state that can still make it ties at f = ready;
+  // going near the goal to wait there finds the way in far sooner than waiting anywhere
+  // (random-1, N = 1000, 3,000 neighbourhoods: 1.55-1.58x the lower bound against 1.66-1.73x
+  // by the later step alone).
+  struct Later {
+    bool operator()(const Open& a, const Open& b) const { return a.key != b.key ? a.key > b.key : a.t < b.t; }
+  };
+  void to_focal(Open o);
+  // A new node for (v, k) at step t, onto the open list (or focal_, within the bound).
+  void enqueue(std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent);
+  // The bound rises to `to`: the open list's states up to it move to focal_.
+  void raise(std::int32_t to);
+  // (v, k) reached at step t, kept when no node reached it as early.
+  void push(std::int32_t v, std::int32_t k, std::int32_t t, std::int32_t parent);
+  // The states that node (on its cell until leave_by) leads to: the first safe interval next
+  // door it can get into, and itself waiting on for a later one.
+  void expand(std::int32_t node, std::int32_t leave_by);
+  // The path that ends in node n (the goal), waits included, `start` before step `from`.
+  void trace(const Node& n, std::int32_t start, std::int32_t from, DensePath& out) const;
 
   const MoveTable* moves_;
   std::vector<Node> nodes_;
@@ -116,6 +153,7 @@ class SpaceTimeSearch {
   // one (only a hint, so one left from an earlier search does no harm).
   std::vector<std::uint32_t> hint_;
   std::size_t expanded_ = 0;
+  Query q_;
 };
 
 }  // namespace tracs::improve_detail
