@@ -95,7 +95,7 @@ void GoalDistances::start(std::size_t i, Table& t) const {
   const auto cells = static_cast<std::size_t>(moves_->size());
   if (&t == &scratch_ && t.dist.size() == cells && 2 * scratch_labelled_.size() < cells) {
     // The scratch table is filled again for robot after robot, mostly in part: clearing the
-    // cells it labelled costs less than clearing all of them (207x457, 7,500 robots).
+    // cells it labelled costs less than clearing all of them.
     for (const std::int32_t v : scratch_labelled_) t.dist[static_cast<std::size_t>(v)] = kUnreachable;
   } else {
     t.dist.assign(cells, kUnreachable);

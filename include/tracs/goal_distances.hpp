@@ -61,8 +61,8 @@ class GoalDistances {
  public:
   // A robot's distances as a search reads them: at() returns a cell's distance from the table,
   // going on with the backward BFS when the cell is not labelled yet; operator[] reads one
-  // that at() has returned before. The safe-interval searches of plan improvement read about
-  // 56-59% of a table (warehouse-10-20-10-2-1, N = 1000), so they need not run it to its end.
+  // that at() has returned before. The safe-interval searches of the replanning label 56-57%
+  // of their tables (warehouse-10-20-10-2-1, N = 1000), so they need not run them to their end.
   class Lazy {
    public:
     // A whole table (a span of table()'s kind): at() only reads.
