@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <type_traits>
 
 namespace tracs {
 
@@ -118,14 +119,33 @@ void GoalDistances::run_bfs(Table& t, std::int32_t until) const {
   std::uint32_t* dist = t.dist.data();
   std::size_t head = 0, tail = t.frontier.size();
   const std::uint8_t* wall = blocked_ != nullptr ? blocked_->data() : nullptr;
-  while (head < tail && (until < 0 || dist[until] == kUnreachable || head < kChunk)) {
-    const std::int32_t u = q[head++];
-    const std::uint32_t d = dist[u] + 1;
-    for (std::int32_t p : moves_->in(u)) {
-      if (dist[p] != kUnreachable || (wall != nullptr && wall[p] != 0)) continue;
-      dist[p] = d;
-      q[tail++] = p;
+  // Expands cells while `more()`, testing for walls only where there are any.
+  const auto expand = [&](auto walls, auto more) {
+    while (head < tail && more()) {
+      const std::int32_t u = q[head++];
+      const std::uint32_t d = dist[u] + 1;
+      for (std::int32_t p : moves_->in(u)) {
+        if (dist[p] != kUnreachable) continue;
+        if constexpr (decltype(walls)::value) {
+          if (wall[p] != 0) continue;
+        }
+        dist[p] = d;
+        q[tail++] = p;
+      }
     }
+  };
+  const auto expand_while = [&](auto more) {
+    if (wall == nullptr) {
+      expand(std::false_type{}, more);
+    } else {
+      expand(std::true_type{}, more);
+    }
+  };
+  if (until < 0) {
+    expand_while([] { return true; });
+  } else {
+    expand_while([&] { return dist[until] == kUnreachable; });
+    expand_while([&] { return head < kChunk; });
   }
   if (&t == &scratch_) scratch_labelled_.insert(scratch_labelled_.end(), q + t.frontier.size(), q + tail);
   t.frontier.assign(q + head, q + tail);
