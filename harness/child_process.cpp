@@ -60,6 +60,22 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+}  // namespace
+
+bool drain_available(int fd, std::string& out) {
+  char buf[65536];
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0) return true;  // nothing waiting now; the writer may send more
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;  // EOF (or an error): nothing more will come
+    out.append(buf, static_cast<std::size_t>(got));
+  }
+}
+
+namespace {
+
 // Reaps pid, killing its process group at the deadline. read_fd (or -1) is drained meanwhile
 // so a child writing a large result never blocks on a full pipe.
 ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_point deadline) {
@@ -68,7 +84,6 @@ ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_p
   bool killed = false;
   int status = 0;
   rusage usage{};
-  char buf[65536];
   // Bounded: each pass sleeps at most 50 ms and the deadline forces a kill; after SIGKILL the
   // kernel ends the group, so waitpid returns.
   for (;;) {
@@ -80,11 +95,7 @@ ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_p
     if (read_fd >= 0) {
       pollfd p{read_fd, POLLIN, 0};
       if (::poll(&p, 1, 50) > 0) {
-        const ssize_t got = ::read(read_fd, buf, sizeof buf);
-        if (got > 0) {
-          r.output.append(buf, static_cast<std::size_t>(got));
-          continue;
-        }
+        if (drain_available(read_fd, r.output)) continue;
         ::close(read_fd);  // EOF: the child closed its end (usually by exiting)
         read_fd = -1;
       }
@@ -95,7 +106,13 @@ ChildResult wait_for(pid_t pid, int read_fd, Clock::time_point t0, Clock::time_p
     if (w == pid) break;
     if (w < 0 && errno != EINTR) break;
   }
-  if (read_fd >= 0) ::close(read_fd);
+  // A child that wrote its result after the last poll found the pipe empty, and then exited
+  // before wait4, left the result in the pipe: read it now. (Under load this lost a stress
+  // run's report: "garbled report from the planner child", its plan valid.)
+  if (read_fd >= 0) {
+    drain_available(read_fd, r.output);
+    ::close(read_fd);
+  }
   if (killed) ::kill(-pid, SIGKILL);  // stragglers that outlived the leader
   g_child_group = 0;
   r.wall_ms = ms_since(t0);

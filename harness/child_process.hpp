@@ -33,6 +33,10 @@ struct ChildResult {
 ChildResult run_in_child(const std::function<void(std::string& out)>& work,
                          std::chrono::milliseconds timeout);
 
+// Appends to `out` what the pipe `fd` holds now, without waiting; false once its writer has
+// closed it (EOF) or it failed, true when it may send more.
+bool drain_available(int fd, std::string& out);
+
 // Runs `/bin/sh -c command` with stdout and stderr appended to log_file (or discarded when
 // empty), stdin from /dev/null.
 ChildResult run_shell(const std::string& command, std::chrono::milliseconds timeout,

@@ -95,6 +95,24 @@ TEST(ChildProcess, ReturnsTheChildsOutputAndPeakRss) {
   EXPECT_GE(r.peak_rss_mb, 64.0);
 }
 
+TEST(ChildProcess, DrainReadsWhatAPipeHoldsWithoutWaiting) {
+  // What wait_for reads after the child is reaped: the last bytes a child wrote after the
+  // parent's last poll and before it exited.
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  std::string out;
+  EXPECT_TRUE(drain_available(fds[0], out));  // empty, writer open: returns at once
+  EXPECT_EQ(out, "");
+  ASSERT_EQ(::write(fds[1], "report", 6), 6);
+  EXPECT_TRUE(drain_available(fds[0], out));  // the writer may send more
+  EXPECT_EQ(out, "report");
+  ASSERT_EQ(::write(fds[1], " end", 4), 4);
+  ::close(fds[1]);
+  EXPECT_FALSE(drain_available(fds[0], out));  // the rest, then EOF
+  EXPECT_EQ(out, "report end");
+  ::close(fds[0]);
+}
+
 TEST(ChildProcess, AThrowingChildExitsWithCode3) {
   const ChildResult r =
       run_in_child([](std::string&) { throw std::runtime_error("boom"); }, std::chrono::seconds(20));
