@@ -19,32 +19,28 @@ std::int32_t interval_end(const Stays& s, std::size_t k) { return k == s.size() 
 }  // namespace
 
 std::int32_t& SpaceTimeSearch::node_at(std::int32_t v, std::int32_t interval) {
-  const auto c = static_cast<std::size_t>(v);
-  if (stamp_[c] != search_) {
-    stamp_[c] = search_;
-    head_[c] = -1;
+  CellSlot& c = cells_[static_cast<std::size_t>(v)];
+  if (c.stamp != search_) {
+    c.stamp = search_;
+    c.head = -1;
   }
-  std::int32_t e = head_[c];
+  std::int32_t e = c.head;
   while (e >= 0 && entries_[static_cast<std::size_t>(e)].interval != interval) {
     e = entries_[static_cast<std::size_t>(e)].next;
   }
   if (e < 0) {
     e = static_cast<std::int32_t>(entries_.size());
-    entries_.push_back({interval, -1, head_[c]});
-    head_[c] = e;
+    entries_.push_back({interval, -1, c.head});
+    c.head = e;
   }
   return entries_[static_cast<std::size_t>(e)].node;
 }
 
 void SpaceTimeSearch::clear_nodes() {
   entries_.clear();
-  if (stamp_.empty()) {
-    stamp_.assign(static_cast<std::size_t>(moves_->size()), 0);
-    head_.assign(stamp_.size(), -1);
-    hint_.assign(stamp_.size(), 0);
-  }
+  if (cells_.empty()) cells_.assign(static_cast<std::size_t>(moves_->size()), CellSlot{});
   if (++search_ == 0) {  // wrapped: no stamp may match a past search
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (CellSlot& c : cells_) c.stamp = 0;
     search_ = 1;
   }
 }
@@ -111,6 +107,7 @@ void SpaceTimeSearch::expand(std::int32_t node, std::int32_t leave_by) {
   for (std::int32_t w : moves_->out(n.v)) {
     __builtin_prefetch(occ.stays(w).data());
     __builtin_prefetch(dist.data() + w);
+    __builtin_prefetch(cells_.data() + w);
   }
   std::int32_t resume = kForever;  // the first step at which a later interval next door opens
   for (std::int32_t w : moves_->out(n.v)) {
@@ -121,7 +118,7 @@ void SpaceTimeSearch::expand(std::int32_t node, std::int32_t leave_by) {
     // hundreds of intervals do not flood the open list and no way is lost. Trying only a few
     // of them at once instead made the search miss long waits and run into its bound
     // (207x457 preset, 4,976 robots: 369 of 5,953 searches, 72% of all states).
-    const std::size_t k = occ.first_after(w, n.t + 1, hint_[static_cast<std::size_t>(w)]);
+    const std::size_t k = occ.first_after(w, n.t + 1, cells_[static_cast<std::size_t>(w)].hint);
     const std::int32_t begin = interval_begin(there, k);
     const std::int32_t arrive = std::max(n.t + 1, begin);
     if (begin == kForever || arrive > leave_by + (leave_by == kForever ? 0 : 1) ||

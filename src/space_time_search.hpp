@@ -141,17 +141,20 @@ class SpaceTimeSearch {
   // those within it, lowest h first, then lowest f, then the later step.
   std::vector<Open> open_, focal_;
   // Per cell, a list of the intervals reached in this search (a search touches only a few of
-  // a cell's intervals): head_[v] is valid when stamp_[v] == search_.
+  // a cell's intervals): head is valid when stamp == search_. And the interval a search last
+  // looked up there: the next lookup is mostly the same one (only a hint, so one left from an
+  // earlier search does no harm). One record per cell, as a state reads all three.
   struct Entry {
     std::int32_t interval, node, next;
   };
+  struct CellSlot {
+    std::uint32_t stamp = 0;
+    std::int32_t head = -1;
+    std::uint32_t hint = 0;
+  };
   std::vector<Entry> entries_;
-  std::vector<std::int32_t> head_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<CellSlot> cells_;
   std::uint32_t search_ = 0;
-  // Per cell, the interval a search last looked up there: the next lookup is mostly the same
-  // one (only a hint, so one left from an earlier search does no harm).
-  std::vector<std::uint32_t> hint_;
   std::size_t expanded_ = 0;
   Query q_;
 };
