@@ -159,8 +159,7 @@ std::uint32_t GoalDistances::get(std::size_t i, std::int32_t v) {
     ++started_;
     start(i, t);
   }
-  if (t.dist[v] == kUnreachable) run_bfs(t, v);
-  return t.dist[v];
+  return label(t, v);
 }
 
 GoalDistances::Table& GoalDistances::open_table(std::size_t i) {

@@ -50,8 +50,8 @@ class GoalDistances {
   // Cells with (*blocked)[v] != 0 are walls for tables started from now on (nullptr: none);
   // the mask must outlive this object. Used where parked robots are obstacles for good.
   void set_blocked(const std::vector<std::uint8_t>* blocked) { blocked_ = blocked; }
-  // Robot i's whole table, the search run to its end, for searches that read many cells
-  // (dist[v] == kUnreachable: no way). Valid until the next call for another robot when the
+  // Robot i's whole table, the search run to its end (dist[v] == kUnreachable: no way); the
+  // safe-interval searches read through lazy() instead. Valid until the next call for another robot when the
   // tables are past the memory bound.
   std::span<const std::uint32_t> table(std::size_t i);
 
