@@ -109,10 +109,13 @@ int run_plan(PlanArgs& args) {
   const bool solved = res.status == PlanStatus::kSolved;
   std::cout << fmt::format(
       "{} ({}) at-goal={} robots={} success_rate={:.4f} makespan={} flowtime={} lower_bound={} "
-      "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} search={} staging={} "
+      "planning_ms={:.1f} check_ms={:.1f} graph_ms={:.1f} peak_rss_mb={:.1f} repair={} search={} staging={} "
       "prioritized={} parking={} improve={} polish={} tail={}\n",
       solved ? "solved" : "not solved", to_string(res.status), args.at_goal, inst.size(), m.success_rate,
       m.makespan, m.flowtime, m.lower_bound, m.planning_ms, m.check_ms, m.graph_ms, m.peak_rss_mb,
+      m.repair.used ? fmt::format("{}:{}_robots:{}_grouped", m.repair.solved ? "solved" : "failed",
+                                  m.repair.unfinished, m.repair.grouped)
+                    : std::string("unused"),
       m.finisher.used ? fmt::format("{}:from_step_{}:{}_robots{}", to_string(m.finisher.status),
                                     m.finisher.from_step, m.finisher.unfinished,
                                     m.continued_search.used
@@ -273,6 +276,20 @@ void add_search_options(CLI::App& cmd, PlanArgs& args) {
                  "with the search on: steps without a robot finishing before the scheduler stops "
                  "(0: its own bound, 8 x (width + height) + 512)")
       ->check(CLI::Range(0, 1'000'000'000))
+      ->capture_default_str();
+  cmd.add_option("--repair-up-to", args.options.repair.up_to,
+                 "stay: a run the scheduler leaves at most this many robots short has them planned again "
+                 "around the others, with the robots parked in their way, before the search (0: never)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--repair-density", args.options.repair.max_density,
+                 "robots per free cell up to which that repair runs (denser: the search alone)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd.add_option("--repair-group", args.options.repair.group,
+                 "robots parked in a short robot's way that the repair may plan again with it (0: none)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 20))
       ->capture_default_str();
   cmd.add_option("--attempts", args.options.attempts,
                  "stay: attempts before giving up, 1 to 7: the scheduler, staging through holding cells, "

@@ -41,6 +41,7 @@ add_library(tracs
   plan_metrics.cpp
   planner.cpp
   planner_staging.cpp
+  unfinished_repair.cpp
   prioritized_planning.cpp
   rough_layout.cpp
   routing_graph.cpp

@@ -160,6 +160,10 @@ nlohmann::json metrics_to_json(const PlanMetrics& m) {
   }
   j["path_quality"] = pq;
   j["attempts"] = m.attempts;
+  const RepairReport& rp = m.repair;
+  j["repair"] = {{"used", rp.used},     {"solved", rp.solved},   {"unfinished", rp.unfinished},
+                 {"direct", rp.direct}, {"grouped", rp.grouped}, {"moved", rp.moved},
+                 {"ms", rp.ms}};
   j["finisher"] = finish_json(m.finisher);
   j["finisher"]["attempt"] = m.finisher.attempt;
   j["continued_search"] = finish_json(m.continued_search);
@@ -219,6 +223,9 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"waiver_wait", o.scheduler.waiver_wait},
           {"finish_with_search", o.finish_with_search},
           {"handover_steps", o.handover_steps},
+          {"repair_up_to", o.repair.up_to},
+          {"repair_group", o.repair.group},
+          {"repair_density", o.repair.max_density},
           {"attempts", o.attempts},
           {"search_nodes", o.lacam.max_nodes},
           {"search_time_share", o.search_time_share},

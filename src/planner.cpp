@@ -14,6 +14,7 @@
 #include "planner_staging.hpp"
 #include "tracs/peak_memory.hpp"
 #include "tracs/prioritized_planning.hpp"
+#include "tracs/unfinished_repair.hpp"
 #include "tracs/validator.hpp"
 
 namespace tracs {
@@ -257,7 +258,8 @@ ScheduleResult prioritize(const RoutingGraph& graph, const Instance& inst, const
 ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
                                    std::vector<std::vector<Cell>> routes, FinishReport& report,
-                                   const std::function<bool(std::size_t)>& skip_search, double search_share) {
+                                   RepairReport& repair, const std::function<bool(std::size_t)>& skip_search,
+                                   double search_share) {
   SchedulerOptions so = options.scheduler;
   so.variant = options.variant;
   so.rho = options.rho;
@@ -266,6 +268,16 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
     so.livelock_steps = options.handover_steps;
   }
   ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
+  // A few robots short: planned again around the others first, which takes milliseconds where
+  // the configuration search can take seconds (unfinished_repair.hpp).
+  const double density = static_cast<double>(inst.size()) /
+                         static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
+  if (sched.status == PlanStatus::kNoProgress && options.variant == Variant::kStay &&
+      static_cast<std::size_t>(count_unfinished(sched)) <= options.repair.up_to &&
+      density <= options.repair.max_density &&
+      repair_unfinished(graph, inst, options.repair, stop, sched, repair)) {
+    return sched;
+  }
   if (sched.status == PlanStatus::kNoProgress && options.finish_with_search &&
       !(skip_search && skip_search(static_cast<std::size_t>(count_unfinished(sched))))) {
     finish_by_search(store, graph, inst, options, stop, sched, report, search_share);
@@ -367,7 +379,7 @@ struct AttemptContext {
 
 // One attempt of `kind` with its options `a`; the k-th of `attempts`.
 ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a, int k, int attempts,
-                           FinishReport& report) {
+                           FinishReport& report, RepairReport& repair) {
   PlanMetrics& m = c.res.metrics;
   switch (kind) {
     case Attempt::kParking:
@@ -394,7 +406,7 @@ ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a
   };
   const bool stay = c.options.variant == Variant::kStay;
   return schedule_and_finish(c.store, c.graph, c.inst, a, c.stop,
-                             a.avoid_goals && stay ? c.routes.refined : c.routes.raw, report,
+                             a.avoid_goals && stay ? c.routes.refined : c.routes.raw, report, repair,
                              k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
                              k + 1 < attempts ? c.options.search_time_share : 1.0);
 }
@@ -480,13 +492,15 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       break;
     }
     FinishReport report;
-    ScheduleResult sched = run_attempt(context, kind, *changed, k, attempts, report);
+    RepairReport repair;
+    ScheduleResult sched = run_attempt(context, kind, *changed, k, attempts, report, repair);
     report.attempt = k;
     ++res.metrics.attempts;
     out_of_time |= sched.status == PlanStatus::kTimeLimit;  // kept below or not
     if (k == 0 || sched.status == PlanStatus::kSolved || count_unfinished(sched) < count_unfinished(best)) {
       best = std::move(sched);
       res.metrics.finisher = report;
+      res.metrics.repair = repair;
     }
     if (best.status != PlanStatus::kNoProgress) break;  // solved, or a limit that ends every try
     if (report.used && report.status == PlanStatus::kNoRoute) {

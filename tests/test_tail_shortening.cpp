@@ -145,17 +145,24 @@ TEST(TailShortening, APassedDeadlineLeavesThePlanValid) {
   expect_valid_stay_paths(g, paths);
 }
 
+// The planner's options with the repair of robots left short off: the search finishes them.
+PlanOptions searched() {
+  PlanOptions o;
+  o.repair.up_to = 0;
+  return o;
+}
+
 // warehouse-20-40-10-2-1, random-1, N = 1000: the scheduler leaves two robots to its search,
 // which finishes them long after the rest.
 TEST(TailShortening, ThePlannerCutsTheTailOfASearchedPlan) {
   const auto data =
       testutil::data_instance("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-1.scen", 1000);
-  PlanOptions off;
+  PlanOptions off = searched();
   off.tail.enabled = false;
   const PlanResult before = solve(data.bg, data.inst, off);
   ASSERT_EQ(before.status, PlanStatus::kSolved) << before.message;
   ASSERT_TRUE(before.metrics.finisher.used);
-  const PlanResult res = solve(data.bg, data.inst, PlanOptions{});
+  const PlanResult res = solve(data.bg, data.inst, searched());
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   const TailReport& t = res.metrics.tail;
   EXPECT_TRUE(t.used);
@@ -168,7 +175,7 @@ TEST(TailShortening, ThePlannerCutsTheTailOfASearchedPlan) {
   EXPECT_TRUE(res.metrics.validated);
   testutil::expect_valid_plan(data.bg.graph, data.inst, res.solution);
   // The same plan again: the pass is bounded by searches, not by time.
-  const PlanResult again = solve(data.bg, data.inst, PlanOptions{});
+  const PlanResult again = solve(data.bg, data.inst, searched());
   EXPECT_EQ(again.solution.paths, res.solution.paths);
 }
 
@@ -178,7 +185,7 @@ TEST(TailShortening, ThePlannerCutsTheTailOfASearchedPlan) {
 TEST(TailShortening, TheLateGroupOpensAPocketOfLateRobots) {
   const auto data =
       testutil::data_instance("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-24.scen", 1000);
-  PlanOptions without;
+  PlanOptions without = searched();
   without.tail.late_group = false;
   without.tail.beyond_last = false;  // the far-late robots moved one by one open it too
   const PlanResult before = solve(data.bg, data.inst, without);
@@ -186,7 +193,7 @@ TEST(TailShortening, TheLateGroupOpensAPocketOfLateRobots) {
   ASSERT_TRUE(before.metrics.tail.used);
   EXPECT_EQ(before.metrics.tail.late_kept, 0U);
   EXPECT_GT(2 * before.metrics.tail.makespan_after, before.metrics.tail.makespan_before);  // not halved
-  const PlanResult res = solve(data.bg, data.inst, PlanOptions{});
+  const PlanResult res = solve(data.bg, data.inst, searched());
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   const TailReport& t = res.metrics.tail;
   EXPECT_GE(t.late_kept, 1U);

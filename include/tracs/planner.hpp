@@ -25,6 +25,7 @@
 #include "tracs/solution.hpp"
 #include "tracs/staging.hpp"
 #include "tracs/tail_shortening.hpp"
+#include "tracs/unfinished_repair.hpp"
 
 namespace tracs {
 
@@ -54,6 +55,9 @@ struct PlanOptions {
   // the configuration it reached (lacam.hpp), under the same deadline and step limit.
   bool finish_with_search = true;
   LacamOptions lacam;  // its variant is taken from above
+  // stay: before that search, a run left at most repair.up_to robots short has them planned
+  // again around the others (unfinished_repair.hpp); the search runs only if that fails.
+  RepairOptions repair;
   // stay: the finishing search of a scheduler attempt that is not the last may use this share
   // of the time left (1: all of it); the attempts after it get the rest. Stress seed 1390 (140
   // robots, 532 cells): the first attempt's search (6,911 configurations) took all of the 10 s
@@ -155,6 +159,7 @@ struct PlanMetrics {
   std::array<QualityBucket, 4> path_quality;
   ScheduleStats scheduler;  // yields, detours, holds, ...
   GoalAvoidReport goal_avoid;
+  RepairReport repair;            // the repair of a run left a few robots short, if it ran
   FinishReport finisher;          // the configuration search after the scheduler, if it ran
   StagingReport staging;          // staging through holding cells, when the attempts came to it
   PrioritizedReport prioritized;  // prioritized planning, when the attempts came to it
