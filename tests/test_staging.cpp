@@ -361,7 +361,7 @@ TEST(PlanCompression, KeepsARotationTogether) {
 TEST(Planner, StagingGoesFirstWhereEachRobotMeetsManyGoalsOnItsWay) {
   // warehouse-10-20-10-2-1, random-1, the density rule off: at N = 1000 a robot is expected to
   // pass 14.1 other robots' goals (17.5% of the free cells times the robots' mean Manhattan
-  // distance of 80.3), at N = 400 5.8; StagingOptions::first_crossings is 8.5.
+  // distance of 80.3), at N = 400 5.8; StagingOptions::first_crossings is 12.5.
   // The rule holds from StagingOptions::first_crossings_from robots (2,000 by default: it does
   // not apply here then), so that bound is lowered to 1,000 first.
   PlanOptions opt;

@@ -51,8 +51,14 @@ struct StagingOptions {
   // and takes seconds to (generated presets, one or two seeds each, direct run / staged first):
   // 207x457 solved at 3.2% (7.4 goals), not at 4.0% (9.3); 307x927 solved at 1.8% (7.7), not
   // at 2.4% (10.5), and at 7.2% (31) the failed run took 21 of the 23.5 s; warehouse-20-40 at
-  // N = 1000 (7.3) and warehouse-10-20 at N = 400 (5.8) are solved by the scheduler.
-  double first_crossings = 8.5;
+  // N = 1000 (7.3) and warehouse-10-20 at N = 400 (5.8) are solved by the scheduler. Since the
+  // repair of runs left a few robots short (unfinished_repair.hpp; session 31, from 8.5) the
+  // scheduler's plans reach further: 207x457 at 2,000 robots (9.2 goals) 1.15x the lower bound
+  // in 0.8 s against 1.48x staged in 0.17 s, at 2,560 (12.0) 1.19x in 1.7 s against 1.53x;
+  // 307x927 at 3,500 (10.5) 1.10x in 3.7 s against 1.45x in 0.45 s, at 4,150 (12.50) 1.12x in
+  // 4.7 s. At 2,700 on 207x457 (12.6) the run leaves too many robots and staging takes over
+  // after 1 s.
+  double first_crossings = 12.5;
   // ... in fleets of at least this many robots. In smaller ones the scheduler run is quick
   // and solves more: warehouse-20-40 at N = 1200-1700 (8.8-12.4 goals, random seeds 1-2), 5 of
   // 6 runs in 0.10-0.27 s with plans of 1.28-1.51x the lower bound, against 1.76-1.84x staged.
