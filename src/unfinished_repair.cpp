@@ -24,6 +24,7 @@ class Repair {
       : moves_(moves),
         inst_(inst),
         options_(options),
+        stop_(stop),
         paths_(paths),
         occ_(moves.size()),
         search_(moves),
@@ -98,7 +99,8 @@ class Repair {
     std::size_t planned = 0;  // of in_way
     bool ok = plan(r);
     for (; ok && planned < in_way.size(); ++planned) {
-      if (!plan(in_way[planned])) {
+      // A group's searches on a big map can take a while: the deadline ends it, undone.
+      if (stop_.time_up() || !plan(in_way[planned])) {
         ok = false;
         break;
       }
@@ -118,6 +120,7 @@ class Repair {
   const MoveTable& moves_;
   const Instance& inst_;
   const RepairOptions& options_;
+  const Termination& stop_;
   std::vector<DensePath>& paths_;  // empty: a robot short, not planned yet
   OccupancyTable occ_;
   improve_detail::SpaceTimeSearch search_;

@@ -1,8 +1,10 @@
 // The repair of a `stay` run left a few robots short (unfinished_repair.hpp): exact small runs
-// planned alone and with the robot parked in the way, a run it cannot repair left as it was,
-// and the planner's use of it on warehouse-20-40-10-2-1. Every plan goes through the validator.
+// planned alone and with the robot parked in the way, a run it cannot repair (or whose deadline
+// has passed) left as it was, and the planner's use of it on warehouse-20-40-10-2-1. Every plan
+// goes through the validator.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <vector>
 
 #include "planner_test_util.hpp"
@@ -102,6 +104,18 @@ TEST(UnfinishedRepair, LeavesARunItCannotRepairAsItWas) {
   EXPECT_TRUE(report.used);
   EXPECT_FALSE(report.solved);
   EXPECT_EQ(report.unfinished, 1U);
+}
+
+TEST(UnfinishedRepair, APassedDeadlineLeavesTheRunAsItWas) {
+  const Pocket p;
+  const ScheduleResult given = stopped_run(p.inst, p.executed);
+  ScheduleResult run = given;
+  const Termination passed(0.001, 0, std::chrono::steady_clock::now() - std::chrono::seconds(1));
+  RepairReport report;
+  EXPECT_FALSE(repair_unfinished(p.g, p.inst, RepairOptions{}, passed, run, report));
+  EXPECT_EQ(run.status, PlanStatus::kNoProgress);
+  EXPECT_EQ(run.solution.paths, given.solution.paths);
+  EXPECT_FALSE(report.solved);
 }
 
 // warehouse-20-40-10-2-1, random-1, N = 1000 (4.4% of the free cells): the scheduler leaves a
