@@ -7,7 +7,7 @@
 // behind it. The configuration search (lacam.hpp) finishes what this leaves.
 //
 // warehouse-20-40-10-2-1, N = 1000, random-1..25 (session 31): the 19 runs the scheduler leaves
-// 1-9 robots short are all repaired, in 7-20 ms each, where the configuration search took up
+// 1-9 robots short are all repaired, in 6-37 ms each, where the configuration search took up
 // to 601 ms (random-10: 28,861 configurations for 5 robots).
 #pragma once
 
@@ -25,7 +25,8 @@ struct RepairOptions {
   // Robots per free cell up to which it runs. In denser fleets the robots it plans one after
   // another wait for each other's goals, and the configuration search's plans are shorter
   // (regular stress seeds 1-2,000, session 31: with no bound 81 plans shorter and 108 longer,
-  // up to 4.9x, 1.03x the flowtime in all; up to 10% of the free cells 4 shorter, none longer).
+  // up to 4.9x, 1.018x the flowtime of all solved plans; up to 10% of the free cells 4 shorter,
+  // none longer).
   double max_density = 0.1;
   std::size_t group = 16;          // robots parked in one's way replanned with it (0: none)
   std::size_t max_expansions = 0;  // per search; 0: max(20,000, 4 x the graph's cells)
