@@ -6,7 +6,7 @@
 // replanned together with them: it first, then they, nearest its goal first, so that they park
 // behind it. The configuration search (lacam.hpp) finishes what this leaves.
 //
-// warehouse-20-40-10-2-1, N = 1000, random-1..25 (session 31): the 19 runs the scheduler leaves
+// warehouse-20-40-10-2-1, N = 1000, random-1..25 (session 31): the 18 runs the scheduler leaves
 // 1-9 robots short are all repaired, in 6-37 ms each, where the configuration search took up
 // to 601 ms (random-10: 28,861 configurations for 5 robots).
 #pragma once
