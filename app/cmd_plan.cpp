@@ -269,7 +269,8 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
 // The configuration searches: the finishing search, the attempts, the last searches.
 void add_search_options(CLI::App& cmd, PlanArgs& args) {
   cmd.add_option("--finisher", args.finisher,
-                 "what continues a run the scheduler's watchdog stopped: search (LaCAM) or none")
+                 "what continues a run the scheduler's watchdog stopped: search (stay: the repair of a few "
+                 "robots short first, then LaCAM) or none (the scheduler alone)")
       ->check(CLI::IsMember({"search", "none"}))
       ->capture_default_str();
   cmd.add_option("--handover-steps", args.options.handover_steps,

@@ -269,10 +269,12 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
   }
   ScheduleResult sched = EdgeScheduler(graph, so).run(inst, std::move(routes), stop);
   // A few robots short: planned again around the others first, which takes milliseconds where
-  // the configuration search can take seconds (unfinished_repair.hpp).
+  // the configuration search can take seconds (unfinished_repair.hpp). `--finisher none` keeps
+  // the scheduler alone.
   const double density = static_cast<double>(inst.size()) /
                          static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
   if (sched.status == PlanStatus::kNoProgress && options.variant == Variant::kStay &&
+      options.finish_with_search &&
       static_cast<std::size_t>(count_unfinished(sched)) <= options.repair.up_to &&
       density <= options.repair.max_density &&
       repair_unfinished(graph, inst, options.repair, stop, sched, repair)) {

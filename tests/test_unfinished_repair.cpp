@@ -147,6 +147,15 @@ TEST(UnfinishedRepair, ThePlannerRepairsWhatTheSchedulerLeavesShort) {
     EXPECT_TRUE(searched.metrics.finisher.used);
     testutil::expect_valid_plan(data.bg.graph, data.inst, searched.solution);
   }
+  // `--finisher none`: the scheduler alone, neither repaired nor searched (with its own, longer
+  // watchdog it brings everyone home here).
+  PlanOptions alone;
+  alone.finish_with_search = false;
+  const PlanResult left = solve(data.bg, data.inst, alone);
+  ASSERT_EQ(left.status, PlanStatus::kSolved) << left.message;
+  EXPECT_FALSE(left.metrics.repair.used);
+  EXPECT_FALSE(left.metrics.finisher.used);
+  testutil::expect_valid_plan(data.bg.graph, data.inst, left.solution);
 }
 
 }  // namespace

@@ -55,8 +55,9 @@ struct PlanOptions {
   // the configuration it reached (lacam.hpp), under the same deadline and step limit.
   bool finish_with_search = true;
   LacamOptions lacam;  // its variant is taken from above
-  // stay: before that search, a run left at most repair.up_to robots short has them planned
-  // again around the others (unfinished_repair.hpp); the search runs only if that fails.
+  // stay, with finish_with_search: before that search, a run left at most repair.up_to robots
+  // short has them planned again around the others (unfinished_repair.hpp); the search runs
+  // only if that fails.
   RepairOptions repair;
   // stay: the finishing search of a scheduler attempt that is not the last may use this share
   // of the time left (1: all of it); the attempts after it get the rest. Stress seed 1390 (140
