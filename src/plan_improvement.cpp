@@ -221,7 +221,7 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   if (first_half != nullptr && options.replan_first_half) {
     improve_detail::ReplanLimits rl;
     rl.horizon = horizon;
-    rl.max_expansions = std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
+    rl.max_expansions = improve_detail::default_max_expansions(static_cast<std::size_t>(moves.size()));
     rl.widen_after = options.replan_widen_after;
     rl.time_up = [&] {
       return (stop != nullptr && stop->time_up()) || (limits.timed && Clock::now() >= limits.until);

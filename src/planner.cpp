@@ -254,6 +254,11 @@ ScheduleResult prioritize(const RoutingGraph& graph, const Instance& inst, const
   return sched;
 }
 
+// Robots per free cell of the map.
+double robots_per_free_cell(const Grid& grid, const Instance& inst) {
+  return static_cast<double>(inst.size()) / static_cast<double>(std::max<std::size_t>(1, grid.free_count()));
+}
+
 // `skip_search(unfinished)` true: the run is left unfinished for a later attempt to take over.
 ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& graph, const Instance& inst,
                                    const PlanOptions& options, const Termination& stop,
@@ -271,12 +276,10 @@ ScheduleResult schedule_and_finish(lacam::Store& store, const RoutingGraph& grap
   // A few robots short: planned again around the others first, which takes milliseconds where
   // the configuration search can take seconds (unfinished_repair.hpp). `--finisher none` keeps
   // the scheduler alone.
-  const double density = static_cast<double>(inst.size()) /
-                         static_cast<double>(std::max<std::size_t>(1, graph.grid().free_count()));
   if (sched.status == PlanStatus::kNoProgress && options.variant == Variant::kStay &&
       options.finish_with_search &&
       static_cast<std::size_t>(count_unfinished(sched)) <= options.repair.up_to &&
-      density <= options.repair.max_density &&
+      robots_per_free_cell(graph.grid(), inst) <= options.repair.max_density &&
       repair_unfinished(graph, inst, options.repair, stop, sched, repair)) {
     return sched;
   }
@@ -344,8 +347,7 @@ class StagingChoice {
   // Staging goes first in a dense fleet, or where robots pass many goals on their way; the
   // latter figure goes to the report.
   bool first(StagingReport& report) {
-    const double density = static_cast<double>(inst_.size()) /
-                           static_cast<double>(std::max<std::size_t>(1, graph_.grid().free_count()));
+    const double density = robots_per_free_cell(graph_.grid(), inst_);
     report.goals_on_the_way = stay() ? goals_on_the_way(graph_.grid(), inst_, density) : 0;
     const StagingOptions& so = options_.staging;
     return (dense_enough(so.first_density, density) ||

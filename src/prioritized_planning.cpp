@@ -97,7 +97,7 @@ SearchLimits search_limits(const RoutingGraph& graph, const PrioritizedOptions& 
   limits.horizon = search_horizon(&stop);
   limits.max_expansions = options.search_expansions > 0
                               ? options.search_expansions
-                              : std::max<std::size_t>(20'000, 4 * graph.grid().free_count());
+                              : improve_detail::default_max_expansions(graph.grid().free_count());
   return limits;
 }
 

@@ -31,6 +31,12 @@ inline std::int32_t search_horizon(const Termination* stop) {
   return static_cast<std::int32_t>(std::min<std::int64_t>(stop->max_steps(), most));
 }
 
+// The states one robot's search may expand when its caller sets no bound, on a graph of
+// `cells` cells: the long waits of a crowded fleet need thousands, a big map more.
+inline std::size_t default_max_expansions(std::size_t cells) {
+  return std::max<std::size_t>(20'000, 4 * cells);
+}
+
 // Dense paths (MoveTable ids) as grid cells.
 inline std::vector<std::vector<Cell>> cell_paths(const MoveTable& moves,
                                                  const std::vector<DensePath>& dense) {

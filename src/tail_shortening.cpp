@@ -135,8 +135,9 @@ TailReport shorten_tail(const RoutingGraph& graph, const Instance& inst,
   const MoveTable moves(graph);
   ImproveOptions lns_options;  // Lns keeps a reference: it lives as long as the searcher
   lns_options.max_expansions =
-      options.max_expansions > 0 ? options.max_expansions
-                                 : std::max<std::size_t>(20'000, 4 * static_cast<std::size_t>(moves.size()));
+      options.max_expansions > 0
+          ? options.max_expansions
+          : improve_detail::default_max_expansions(static_cast<std::size_t>(moves.size()));
   const std::int32_t horizon = improve_detail::search_horizon(stop);
   Lns lns(graph.grid(), moves, inst, lns_options, horizon, options.seed, kDistanceBytes);
   if (!lns.load(paths, inst, stop)) {

@@ -31,9 +31,10 @@ class Repair {
         dist_(moves, moves.ids(inst.goals)),
         owner_(static_cast<std::size_t>(moves.size()), -1) {
     dist_.set_memory_bound(options.memory_mb << 20);
-    const std::size_t cells = static_cast<std::size_t>(moves.size());
     limits_ = {improve_detail::search_horizon(&stop),
-               options.max_expansions > 0 ? options.max_expansions : std::max<std::size_t>(20'000, 4 * cells),
+               options.max_expansions > 0
+                   ? options.max_expansions
+                   : improve_detail::default_max_expansions(static_cast<std::size_t>(moves.size())),
                1000};
     for (std::size_t i = 0; i < inst.size(); ++i) {
       owner_[static_cast<std::size_t>(moves.id(inst.goals[i]))] = static_cast<std::int32_t>(i);
