@@ -302,6 +302,11 @@ void add_search_options(CLI::App& cmd, PlanArgs& args) {
                  "configurations the search may keep before it gives up")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40))
       ->capture_default_str();
+  cmd.add_option("--search-restart", args.options.lacam.restart,
+                 "probability that the search, meeting a configuration it knew, goes on from the start "
+                 "instead (0: never)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cmd.add_option("--last-search", args.last_search,
                  "when every attempt ends unsolved: the search from the starts with the time left, "
                  "bounded by memory instead of --search-nodes")

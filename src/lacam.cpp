@@ -181,6 +181,7 @@ LacamResult Search::run() {
     return res;
   }
   std::vector<Node*> open{make_node(start_, hash_config(start_), nullptr)};
+  Node* const root = open.front();
   bool cut_by_steps = false;
   Config next;
   Pins pins;
@@ -224,7 +225,7 @@ LacamResult Search::run() {
         known->parent = &h;
         known->depth = h.depth + 1;
       }
-      open.push_back(known);
+      open.push_back(opt_.restart > 0 && rng_.uniform() < opt_.restart ? root : known);
       continue;
     }
     if (stats_.nodes >= opt_.max_nodes) return out_of_room();

@@ -272,6 +272,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"tail_seed", o.tail.seed},
           {"search_seed", o.lacam.seed},
           {"search_goal_penalty", o.lacam.goal_penalty},
+          {"search_restart", o.lacam.restart},
           {"parking_stall_steps", o.parking.stall_steps},
           {"parking_claim_radius", o.parking.claim_radius},
           {"parking_max_shadow", o.parking.max_shadow == ParkingOptions::kAnyShadow

@@ -170,21 +170,29 @@ TEST(CliPlan, ImproveIsRecordedAndItsPlanValidates) {
       2);
 }
 
-// Roughened stress seed 4797: every attempt and the search from the starts (here bounded by
-// 64 MB) leave it, the best attempt's finishing search gone on past its node bound solves it;
-// the summary line and the JSON say so, and the plan validates.
+// Roughened stress seed 4797: without the search's restarts every attempt and the search from
+// the starts (here bounded by 64 MB) leave it, the best attempt's finishing search gone on past
+// its node bound solves it; the summary line and the JSON say so, and the plan validates. With
+// them (the default) the first finishing search solves it.
 TEST(CliPlan, ContinuedSearchIsRecordedAndItsPlanValidates) {
   test::TempDir dir("plan-continued");
   const std::string map = kData + "/stress-4797.map", scen = kData + "/stress-4797.scen";
   const std::string txt = dir.path("p.txt"), js = dir.path("p.json");
-  const auto r = test::run_cli(
-      "plan --map " + map + " --scen " + scen + " -N 36 --last-search-mb 64 -o " + txt + " --json " + js,
-      120);
+  const auto first = test::run_cli("plan --map " + map + " --scen " + scen + " -N 36", 120);
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find(" search=solved:"), std::string::npos) << first.output;
+  EXPECT_EQ(first.output.find("+continued"), std::string::npos) << first.output;
+
+  const auto r =
+      test::run_cli("plan --map " + map + " --scen " + scen +
+                        " -N 36 --search-restart 0 --last-search-mb 64 -o " + txt + " --json " + js,
+                    120);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("+continued:solved "), std::string::npos) << r.output;
   std::ifstream in(js);
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_TRUE(j["params"]["continue_search"].get<bool>());
+  EXPECT_EQ(j["params"]["search_restart"].get<double>(), 0.0);
   const auto& c = j["metrics"]["continued_search"];
   EXPECT_TRUE(c["used"].get<bool>());
   EXPECT_EQ(c["status"].get<std::string>(), "solved");
@@ -193,8 +201,9 @@ TEST(CliPlan, ContinuedSearchIsRecordedAndItsPlanValidates) {
   const auto v = test::run_cli("validate --map " + map + " --scen " + scen + " -N 36 --solution " + txt);
   EXPECT_EQ(v.code, 0) << v.output;
 
-  const auto off = test::run_cli(
-      "plan --map " + map + " --scen " + scen + " -N 36 --continue-search off --last-search off", 120);
+  const auto off = test::run_cli("plan --map " + map + " --scen " + scen +
+                                     " -N 36 --search-restart 0 --continue-search off --last-search off",
+                                 120);
   EXPECT_EQ(off.code, 1) << off.output;
   EXPECT_EQ(off.output.find("+continued"), std::string::npos) << off.output;
 }

@@ -11,6 +11,8 @@
 #include "planner_test_util.hpp"
 #include "scheduler_test_util.hpp"
 #include "tracs/goal_distances.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
 #include "tracs/pibt.hpp"
 #include "tracs/planner.hpp"
@@ -297,6 +299,45 @@ TEST(Lacam, AllGoalsInOneAisleBothVariants) {
     const LacamResult res = search(g, inst, v);
     ASSERT_EQ(res.status, PlanStatus::kSolved) << to_string(v) << ": " << res.message;
   }
+}
+
+// A perfect maze (a tree of one-cell corridors, every one two-way: scripts/make-layout-maps'
+// maze(8, 1, 1)) with 6 robots. Depth first alone, the search follows PIBT round the same
+// circles and keeps its 20,000 configurations without a plan; going on from the start now and
+// then when a successor is known (LacamOptions::restart, as LaCAM3 does) it finds one.
+TEST(Lacam, RestartsSolveATreeMazeTheDepthFirstSearchDoesNot) {
+  const Grid grid = testutil::grid_from({
+      "@@@@@@@@@@@@@@@@@",
+      "@.....@...@.....@",
+      "@@@@@.@@@.@.@@@.@",
+      "@...@...@...@...@",
+      "@.@.@@@.@@@@@.@.@",
+      "@.@.@...@.....@.@",
+      "@.@.@.@@@.@@@@@.@",
+      "@.@.@.@.......@.@",
+      "@.@@@.@@@@@.@.@@@",
+      "@.....@...@.@...@",
+      "@.@@@@@.@.@@@@@.@",
+      "@.@.....@.......@",
+      "@.@@@.@@@@@@@@@.@",
+      "@...@.@.@.....@.@",
+      "@@@.@.@.@.@@@.@.@",
+      "@.....@.....@...@",
+      "@@@@@@@@@@@@@@@@@",
+  });
+  const BuiltGraph bg = build_routing_graph(grid);
+  const Instance inst = random_instance(grid, 6, 3);
+  LacamOptions o;
+  o.restart = 0;
+  const LacamResult plain = search(bg.graph, inst, Variant::kStay, o);
+  EXPECT_EQ(plain.status, PlanStatus::kNoProgress) << plain.message;
+  EXPECT_EQ(plain.stats.nodes, o.max_nodes);
+  o.restart = LacamOptions{}.restart;
+  ASSERT_GT(o.restart, 0);
+  const LacamResult restarted = search(bg.graph, inst, Variant::kStay, o);
+  ASSERT_EQ(restarted.status, PlanStatus::kSolved) << restarted.message;
+  EXPECT_LT(restarted.stats.nodes, o.max_nodes);
+  EXPECT_EQ(restarted.paths, search(bg.graph, inst, Variant::kStay, o).paths);  // seeded
 }
 
 TEST(Lacam, SameSeedSamePlan) {

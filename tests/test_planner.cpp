@@ -126,6 +126,7 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   // PIBT's swap rule lets the finishing search solve this seed (test below); without it only
   // the last search does.
   opt.lacam.swap = false;
+  opt.lacam.restart = 0;  // with restarts too (FinishingSearchGoesOnPastItsNodeBound)
   opt.last_search = false;
   opt.polish.above = 0;  // the search's own plan (PolishOptions)
   const PlanResult without = solve(bg, inst, opt);
@@ -174,6 +175,15 @@ TEST(Planner, FinishingSearchGoesOnPastItsNodeBound) {
   opt.time_limit_s = 120;
   opt.last_search = false;
   opt.continue_search = false;
+  // With its restarts (the default) the first finishing search solves this seed, each stage
+  // within its node bound, with a shorter plan than the search gone on past it (below).
+  const PlanResult restarted = solve(bg, inst, opt);
+  ASSERT_EQ(restarted.status, PlanStatus::kSolved) << restarted.message;
+  expect_valid(bg, inst, restarted);
+  EXPECT_EQ(restarted.metrics.finisher.status, PlanStatus::kSolved);
+  EXPECT_FALSE(restarted.metrics.continued_search.used);  // no stage needed more nodes
+
+  opt.lacam.restart = 0;  // the depth-first search alone: it leaves one robot
   const PlanResult without = solve(bg, inst, opt);
   ASSERT_EQ(without.status, PlanStatus::kNoProgress) << without.message;
   EXPECT_TRUE(without.metrics.finisher.used);
@@ -193,6 +203,7 @@ TEST(Planner, FinishingSearchGoesOnPastItsNodeBound) {
   // It starts where the stages that succeeded left the plan.
   EXPECT_GT(c.from_step, without.metrics.finisher.from_step);
   EXPECT_FALSE(res.metrics.last_search.used);
+  EXPECT_LT(restarted.metrics.flowtime, res.metrics.flowtime);
 }
 
 TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {
@@ -202,6 +213,7 @@ TEST(Planner, SwapRuleLetsTheFinishingSearchSolveStressSeed154) {
   PlanOptions opt;
   opt.time_limit_s = 120;
   opt.last_search = false;
+  opt.lacam.restart = 0;  // the search as the test above has it
   const PlanResult res = solve(bg, inst, opt);
   ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
   expect_valid(bg, inst, res);

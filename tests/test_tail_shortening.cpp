@@ -216,6 +216,7 @@ TEST(TailShortening, GoesOnWithTheFarLateRobotsWhenTheLastIsStuck) {
   opt.headway = 2;
   opt.router.k = 6;
   opt.time_limit_s = 120;
+  opt.lacam.restart = 0;  // the plan measured above (with restarts, one the tail does not need)
   opt.tail.beyond_last = false;
   const PlanResult stuck = solve(d.bg, d.inst, opt);
   ASSERT_EQ(stuck.status, PlanStatus::kSolved) << stuck.message;

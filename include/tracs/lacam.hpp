@@ -33,6 +33,12 @@ struct LacamOptions {
   int goal_penalty = 16;
   // PIBT's swap emulation on two-way links (pibt.hpp); off only to measure what it buys.
   bool swap = true;
+  // When a successor is a configuration met before, the search goes on from the start instead
+  // of from it with this probability (seeded, so deterministic), as LaCAM3 does. Without it the
+  // depth-first search follows PIBT round the same circles ever deeper; on a tree-shaped maze
+  // (examples/layouts/maze-33-33-1) it then finds no plan for 10 robots in 5 s, with 0.01 in
+  // 4-390 ms (0.1 and 0.3: fewer solved).
+  double restart = 0.01;
   // A partial target: when `required` is not empty, the search ends at the first configuration
   // in which every robot with required[i] != 0 is at rest (on its goal, or gone under vanish)
   // and at least `extra` of the others are too.
