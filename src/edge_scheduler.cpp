@@ -222,6 +222,13 @@ void advance(State& s, const std::vector<std::int32_t>& movers, std::vector<std:
     Robot& r = s.robots[i];
     if (r.phase != Phase::kMoving) continue;
     r.path.push_back(r.cell);
+    // Under vanish a robot leaves the floor the step it first reaches its goal (SPEC §1), also
+    // where its route runs over the goal first (into a two-way lane past it, and back).
+    if (s.opt.variant == Variant::kVanish && r.cell == r.goal &&
+        static_cast<std::size_t>(r.pos) + 1 < r.route.size()) {
+      drop_demand(s, i);
+      r.route.resize(static_cast<std::size_t>(r.pos) + 1);
+    }
     if (static_cast<std::size_t>(r.pos) + 1 == r.route.size()) {
       arrive(s, i);
       if (r.phase == Phase::kGone) vanishing.push_back(i);

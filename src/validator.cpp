@@ -81,6 +81,16 @@ class Checker {
   void check_goals() {
     for (std::size_t i = 0; i < robots_; ++i) {
       const auto& p = sol_.paths[i];
+      // Under vanish the robot is gone the step it first reaches its goal.
+      const auto early = stay_ || p.empty() ? p.end() : std::find(p.begin(), p.end() - 1, inst_.goals[i]);
+      if (early != p.end() && early != p.end() - 1) {
+        add({ViolationKind::kPastGoal,
+             static_cast<int>(early - p.begin()),
+             static_cast<int>(i),
+             -1,
+             where(inst_.goals[i]),
+             {-1, -1}});
+      }
       if (!p.empty() && p.back() != kNoCell && p.back() != inst_.goals[i]) {
         add({ViolationKind::kWrongGoal, static_cast<int>(p.size() - 1), static_cast<int>(i), -1,
              where(p.back()), where(inst_.goals[i])});
@@ -156,6 +166,8 @@ std::string_view to_string(ViolationKind kind) {
       return "vertex_conflict";
     case ViolationKind::kSwapConflict:
       return "swap_conflict";
+    case ViolationKind::kPastGoal:
+      return "past_goal";
   }
   return "unknown";
 }
@@ -184,6 +196,11 @@ std::string Violation::describe() const {
     case ViolationKind::kSwapConflict:
       return fmt::format("swap conflict at step {}: robots {} and {} swap {} and {}", step, robot, other,
                          xy(other_cell), xy(cell));
+    case ViolationKind::kPastGoal:
+      return fmt::format(
+          "past its goal at step {}: robot {} reaches its goal {} but its path goes on (vanish: it leaves "
+          "the floor then)",
+          step, robot, xy(cell));
   }
   return "unknown violation";
 }

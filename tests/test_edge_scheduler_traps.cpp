@@ -3,6 +3,7 @@
 
 #include "scheduler_test_util.hpp"
 #include "tracs/edge_scheduler.hpp"
+#include "tracs/validator.hpp"
 #include "trap_maps.hpp"
 
 namespace tracs {
@@ -52,6 +53,29 @@ TEST(EdgeSchedulerTraps, VanishRobotStartingOnItsGoalLeavesAtOnce) {
   EXPECT_EQ(res.finish[0], 0);
   EXPECT_EQ(res.finish[1], 4);  // no wait: cells 1, 2, 3, 4
   EXPECT_EQ(res.solution.paths[0].size(), 1u);
+}
+
+// Under vanish a robot leaves the floor the step it first reaches its goal, also when its route
+// runs over the goal before it ends (a route into a two-way lane past the goal and back, as a
+// hybrid route through a maze can be): the plan stops there, and the validator agrees.
+TEST(EdgeSchedulerTraps, VanishRobotLeavesWhereItsRouteFirstReachesItsGoal) {
+  const Grid grid = testutil::grid_from({"....."});
+  const RoutingGraph g = testutil::open_graph(grid);
+  Instance inst;
+  inst.starts = {grid.cell({0, 0})};
+  inst.goals = {grid.cell({2, 0})};
+  const std::vector<Cell> past = {grid.cell({0, 0}), grid.cell({1, 0}), grid.cell({2, 0}), grid.cell({3, 0}),
+                                  grid.cell({2, 0})};
+  for (const Variant v : {Variant::kVanish, Variant::kStay}) {
+    SchedulerOptions opt;
+    opt.variant = v;
+    const ScheduleResult res = EdgeScheduler(g, opt).run(inst, {past}, Termination(30.0, 1000));
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+    EXPECT_TRUE(validate_solution(grid, inst, res.solution).valid);
+    // stay: the route is driven as given, the goal kept from step 4 on
+    EXPECT_EQ(res.finish[0], v == Variant::kVanish ? 2 : 4);
+    EXPECT_EQ(res.solution.paths[0].size(), v == Variant::kVanish ? 3u : 5u);
+  }
 }
 
 TEST(EdgeSchedulerTraps, FullRingRotatesUnderTightCapacity) {

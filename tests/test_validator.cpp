@@ -193,6 +193,25 @@ TEST_F(ValidatorTest, VanishingRobotStillOccupiesItsLastStep) {
   EXPECT_TRUE(check(s, Variant::kVanish).valid);
 }
 
+TEST_F(ValidatorTest, VanishingRobotLeavesTheStepItFirstReachesItsGoal) {
+  Solution s;  // robot 0 reaches its goal (2,0) at step 2, drives on to (3,0) and comes back
+  s.paths = {path({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {2, 0}})};
+  EXPECT_TRUE(check(s, Variant::kStay).valid);
+  const auto r = check(s, Variant::kVanish);
+  ASSERT_EQ(kinds(r), "past_goal;");
+  EXPECT_EQ(r.violations[0].step, 2);
+  EXPECT_EQ(
+      r.violations[0].describe(),
+      "past its goal at step 2: robot 0 reaches its goal (2,0) but its path goes on (vanish: it leaves the "
+      "floor then)");
+  // Waiting on the goal is staying on the floor too; a path of its start alone is a robot that
+  // starts on its goal and leaves at once.
+  s.paths = {path({{0, 0}, {1, 0}, {1, 0}}), path({{4, 2}})};
+  EXPECT_EQ(kinds(check(s, Variant::kVanish)), "past_goal;");
+  s.paths[0].pop_back();
+  EXPECT_TRUE(check(s, Variant::kVanish).valid);
+}
+
 TEST_F(ValidatorTest, StopsAtMaxViolations) {
   Solution s;
   for (int x = 0; x < 5; ++x) s.paths.push_back(path({{x, 0}, {x, 2}}));

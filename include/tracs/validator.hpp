@@ -8,7 +8,8 @@
 // leaves, and rotations of three or more robots, are allowed.
 //
 // Occupancy: under stay a robot keeps its last cell after its path ends; under vanish it
-// occupies nothing after its last step. Costs always use stay semantics, as lacam3 reports
+// occupies nothing after its last step, and its path must end the step it first reaches its
+// goal (SPEC §1: it leaves the floor then). Costs always use stay semantics, as lacam3 reports
 // them: a robot's cost is the step after which it never leaves its goal; soc is their sum and
 // makespan their maximum.
 #pragma once
@@ -33,6 +34,7 @@ enum class ViolationKind {
   kBlockedCell,     // cell is blocked (or outside the grid: then cell = {-1,-1})
   kVertexConflict,  // robots robot and other both on cell at step
   kSwapConflict,    // robot goes other_cell -> cell while other goes cell -> other_cell
+  kPastGoal,        // vanish: robot is on its goal (cell) at step, before its path ends
 };
 
 std::string_view to_string(ViolationKind kind);
