@@ -36,8 +36,8 @@ struct LacamOptions {
   // When a successor is a configuration met before, the search goes on from the start instead
   // of from it with this probability (seeded, so deterministic), as LaCAM3 does. Without it the
   // depth-first search follows PIBT round the same circles ever deeper; on a tree-shaped maze
-  // (examples/layouts/maze-33-33-1) it then finds no plan for 10 robots in 5 s, with 0.01 in
-  // 4-390 ms (0.1 and 0.3: fewer solved).
+  // (examples/layouts/maze-33-33-1) it then finds no plan for 10 robots in 5 s, with 0.01 one
+  // in 4-194 ms (0.1 and 0.3: fewer solved; docs/planner.md, *The search's restarts*).
   double restart = 0.01;
   // A partial target: when `required` is not empty, the search ends at the first configuration
   // in which every robot with required[i] != 0 is at rest (on its goal, or gone under vanish)
