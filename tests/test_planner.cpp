@@ -126,7 +126,7 @@ TEST(Planner, LastSearchFromTheStartsSolvesWhatTheAttemptsLeave) {
   // PIBT's swap rule lets the finishing search solve this seed (test below); without it only
   // the last search does.
   opt.lacam.swap = false;
-  opt.lacam.restart = 0;  // with restarts too (FinishingSearchGoesOnPastItsNodeBound)
+  opt.lacam.restart = 0;  // nor its restarts: this test needs finishing searches that fail
   opt.last_search = false;
   opt.polish.above = 0;  // the search's own plan (PolishOptions)
   const PlanResult without = solve(bg, inst, opt);

@@ -141,8 +141,8 @@ TEST(Prioritized, IsTheAttemptThatSolvesStressSeed420) {
   EXPECT_FALSE(off.metrics.continued_search.used);
 
   // Without prioritized planning and the search from the starts, the best attempt's finishing
-  // search gone on past its node bound solves the seed, with a far longer plan (makespan 4,207;
-  // the search without restarts, with which it is 1,234).
+  // search gone on past its node bound solves the seed, with a far longer plan (makespan 4,207
+  // without the search's restarts, as here; 1,234 with them).
   opt.continue_search = true;
   opt.lacam.restart = 0;
   opt.polish.above = 0;
