@@ -14,6 +14,7 @@
 #include "tracs/graph_builder.hpp"
 #include "tracs/instance.hpp"
 #include "tracs/lacam.hpp"
+#include "tracs/map_io.hpp"
 #include "tracs/pibt.hpp"
 #include "tracs/planner.hpp"
 #include "tracs/rng.hpp"
@@ -301,30 +302,12 @@ TEST(Lacam, AllGoalsInOneAisleBothVariants) {
   }
 }
 
-// A perfect maze (a tree of one-cell corridors, every one two-way: scripts/make-layout-maps'
-// maze(8, 1, 1)) with 6 robots. Depth first alone, the search follows PIBT round the same
-// circles and keeps its 20,000 configurations without a plan; going on from the start now and
+// A perfect maze (tests/data/layouts/maze-17-17-1: a tree of one-cell corridors, every one
+// two-way; scripts/make-layout-maps' maze(8, 1, 1)) with 6 robots. Depth first alone, the search follows PIBT
+// round the same circles and keeps its 20,000 configurations without a plan; going on from the start now and
 // then when a successor is known (LacamOptions::restart, as LaCAM3 does) it finds one.
 TEST(Lacam, RestartsSolveATreeMazeTheDepthFirstSearchDoesNot) {
-  const Grid grid = testutil::grid_from({
-      "@@@@@@@@@@@@@@@@@",
-      "@.....@...@.....@",
-      "@@@@@.@@@.@.@@@.@",
-      "@...@...@...@...@",
-      "@.@.@@@.@@@@@.@.@",
-      "@.@.@...@.....@.@",
-      "@.@.@.@@@.@@@@@.@",
-      "@.@.@.@.......@.@",
-      "@.@@@.@@@@@.@.@@@",
-      "@.....@...@.@...@",
-      "@.@@@@@.@.@@@@@.@",
-      "@.@.....@.......@",
-      "@.@@@.@@@@@@@@@.@",
-      "@...@.@.@.....@.@",
-      "@@@.@.@.@.@@@.@.@",
-      "@.....@.....@...@",
-      "@@@@@@@@@@@@@@@@@",
-  });
+  const Grid grid = read_map(std::string(TRACS_TEST_DATA) + "/layouts/maze-17-17-1.map");
   const BuiltGraph bg = build_routing_graph(grid);
   const Instance inst = random_instance(grid, 6, 3);
   LacamOptions o;

@@ -21,12 +21,6 @@ struct Layout {
   double vanish_share;  // ... and under `vanish`
 };
 
-std::size_t free_cells(const Grid& g) {
-  std::size_t n = 0;
-  for (Cell c = 0; c < static_cast<Cell>(g.size()); ++c) n += g.is_free(c);
-  return n;
-}
-
 class Layouts : public ::testing::TestWithParam<Layout> {};
 
 TEST_P(Layouts, BothVariantsSolvedAndValid) {
@@ -35,7 +29,7 @@ TEST_P(Layouts, BothVariantsSolvedAndValid) {
   const BuiltGraph bg = build_routing_graph(grid);
   for (const Variant v : {Variant::kStay, Variant::kVanish}) {
     const double share = v == Variant::kStay ? l.stay_share : l.vanish_share;
-    const auto n = static_cast<std::size_t>(share * static_cast<double>(free_cells(grid)));
+    const auto n = static_cast<std::size_t>(share * static_cast<double>(grid.free_count()));
     const Instance inst = random_instance(grid, n, 1);
     PlanOptions opt;
     opt.variant = v;
