@@ -303,9 +303,10 @@ TEST(Lacam, AllGoalsInOneAisleBothVariants) {
 }
 
 // A perfect maze (tests/data/layouts/maze-17-17-1: a tree of one-cell corridors, every one
-// two-way; scripts/make-layout-maps' maze(8, 1, 1)) with 6 robots. Depth first alone, the search follows PIBT
-// round the same circles and keeps its 20,000 configurations without a plan; going on from the start now and
-// then when a successor is known (LacamOptions::restart, as LaCAM3 does) it finds one.
+// two-way; scripts/make-layout-maps' maze(8, 1, 1)) with 6 robots. Depth first alone, the
+// search follows PIBT round the same circles and keeps its 20,000 configurations without a
+// plan; going on from the start now and then when a successor is known
+// (LacamOptions::restart, as LaCAM3 does) it finds one.
 TEST(Lacam, RestartsSolveATreeMazeTheDepthFirstSearchDoesNot) {
   const Grid grid = read_map(std::string(TRACS_TEST_DATA) + "/layouts/maze-17-17-1.map");
   const BuiltGraph bg = build_routing_graph(grid);
