@@ -66,6 +66,15 @@ std::string neighbourhood_field(const ImproveReport& r) {
                      r.replan.kept ? fmt::format(":replanned_{}", r.replan.flowtime) : std::string());
 }
 
+// The summary line's field for staging: its status, and the scheduler run compared with it.
+std::string staging_field(const StagingReport& r) {
+  if (!r.used) return "unused";
+  std::string s(to_string(r.status));
+  if (!r.compared) return s;
+  if (r.compared_flowtime < 0) return s + ":scheduler_unsolved";
+  return fmt::format("{}:scheduler_{}_{}", s, r.compared_flowtime, r.replaced ? "kept" : "not_kept");
+}
+
 int run_plan(PlanArgs& args) {
   // --time-limit covers the whole command up to the answer: loading, graph construction,
   // planning and validation. Writing the plan files afterwards is not cut short (an 85 MB
@@ -122,7 +131,7 @@ int run_plan(PlanArgs& args) {
                                         ? fmt::format("+continued:{}", to_string(m.continued_search.status))
                                         : std::string())
                       : std::string("unused"),
-      m.staging.used ? std::string(to_string(m.staging.status)) : std::string("unused"),
+      staging_field(m.staging),
       m.prioritized.used ? fmt::format("{}:{}_orders", to_string(m.prioritized.status), m.prioritized.orders)
                          : std::string("unused"),
       m.parking.used ? fmt::format("{}:{}_released", to_string(m.parking.status), m.parking.parked)
@@ -363,6 +372,13 @@ void add_staging_options(CLI::App& cmd, PlanArgs& args) {
   cmd.add_option("--staging-first-crossings-from", args.options.staging.first_crossings_from,
                  "stay: the fleet size from which --staging-first-crossings applies")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40))
+      ->capture_default_str();
+  cmd.add_option("--staging-compare-below", args.options.staging.compare_below,
+                 "stay: where staging went first by --staging-first and less than this share of the "
+                 "free cells lies in one-cell corridors, the first scheduler run follows and the "
+                 "plan of lower flowtime after the passes is kept (not under --improve; 0: never)")
+      ->check(finite_number())
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd.add_option("--hold-in-place", args.hold_in_place,
                  "stay: when the holding cells are too few, robots hold their own goal, a spare cell "

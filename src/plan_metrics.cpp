@@ -117,6 +117,9 @@ nlohmann::json staging_json(const StagingReport& st) {
           {"compressed", st.compressed},
           {"took_over_from", st.took_over_from},
           {"goals_on_the_way", st.goals_on_the_way},
+          {"compared", st.compared},
+          {"compared_flowtime", st.compared_flowtime},
+          {"replaced", st.replaced},
           {"ms", st.ms}};
 }
 
@@ -238,6 +241,7 @@ nlohmann::json options_to_json(const PlanOptions& o) {
           {"staging_first_density", o.staging.first_density},
           {"staging_first_crossings", o.staging.first_crossings},
           {"staging_first_crossings_from", o.staging.first_crossings_from},
+          {"staging_compare_below", o.staging.compare_below},
           {"staging_hold_in_place", o.staging.hold_in_place},
           {"staging_wide_period", o.staging.wide_period},
           {"staging_first_beyond_lattice_from", o.staging.first_beyond_lattice_from},

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include "lacam_store.hpp"
@@ -302,6 +303,22 @@ double goals_on_the_way(const Grid& grid, const Instance& inst, double density) 
 // A threshold of 0 is off.
 bool dense_enough(double threshold, double value) { return threshold > 0 && value >= threshold; }
 
+// The share of the free cells that lie in one-cell corridors: blocked (or off the map) on both
+// sides across one axis. A robot parked on such a cell walls the corridor in.
+double one_cell_corridor_share(const Grid& grid) {
+  if (grid.free_count() == 0) return 0;
+  std::size_t narrow = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (!grid.is_free(Point{x, y})) continue;
+      const bool walled_across_x = !grid.is_free(Point{x - 1, y}) && !grid.is_free(Point{x + 1, y});
+      const bool walled_across_y = !grid.is_free(Point{x, y - 1}) && !grid.is_free(Point{x, y + 1});
+      narrow += walled_across_x || walled_across_y;
+    }
+  }
+  return static_cast<double>(narrow) / static_cast<double>(grid.free_count());
+}
+
 // The direct routes of a solve(), made when a scheduler run first needs them: the hybrid
 // router's, and for stay the same moved off goals parked before they pass.
 struct DirectRoutes {
@@ -350,11 +367,16 @@ class StagingChoice {
     const double density = robots_per_free_cell(graph_.grid(), inst_);
     report.goals_on_the_way = stay() ? goals_on_the_way(graph_.grid(), inst_, density) : 0;
     const StagingOptions& so = options_.staging;
-    return (dense_enough(so.first_density, density) ||
-            (inst_.size() >= so.first_crossings_from &&
-             dense_enough(so.first_crossings, report.goals_on_the_way))) &&
-           lattice_fits();
+    const bool by_density = dense_enough(so.first_density, density);
+    const bool by_crossings =
+        inst_.size() >= so.first_crossings_from && dense_enough(so.first_crossings, report.goals_on_the_way);
+    compare_ = by_density && !by_crossings && !options_.improve && so.compare_below > 0 &&
+               one_cell_corridor_share(graph_.grid()) < so.compare_below;
+    return (by_density || by_crossings) && lattice_fits();
   }
+  // A staged plan that went first gets the first scheduler run after it, for a second plan
+  // (StagingOptions::compare_below); set by first().
+  bool compare() const { return compare_; }
 
  private:
   bool stay() const { return options_.variant == Variant::kStay; }
@@ -365,6 +387,7 @@ class StagingChoice {
   const Termination& stop_;
   int attempts_;
   std::optional<Holding> holding_;
+  bool compare_ = false;
 };
 
 // What one attempt's run needs besides its kind and options.
@@ -380,6 +403,18 @@ struct AttemptContext {
   PlanResult& res;
   std::vector<std::vector<Cell>>& first_half;
 };
+
+// A scheduler run on the direct routes with its repair and finishing search (skipped when
+// `skip_search` says so for the robots it left), the search getting `search_share` of the
+// time left.
+ScheduleResult run_scheduler(AttemptContext& c, const PlanOptions& a,
+                             const std::function<bool(std::size_t)>& skip_search, double search_share,
+                             FinishReport& report, RepairReport& repair) {
+  const bool stay = c.options.variant == Variant::kStay;
+  return schedule_and_finish(c.store, c.graph, c.inst, a, c.stop,
+                             a.avoid_goals && stay ? c.routes.refined : c.routes.raw, report, repair,
+                             skip_search, search_share);
+}
 
 // One attempt of `kind` with its options `a`; the k-th of `attempts`.
 ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a, int k, int attempts,
@@ -408,11 +443,42 @@ ScheduleResult run_attempt(AttemptContext& c, Attempt kind, const PlanOptions& a
     m.staging.took_over_from = unfinished;
     return true;
   };
-  const bool stay = c.options.variant == Variant::kStay;
-  return schedule_and_finish(c.store, c.graph, c.inst, a, c.stop,
-                             a.avoid_goals && stay ? c.routes.refined : c.routes.raw, report, repair,
-                             k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
-                             k + 1 < attempts ? c.options.search_time_share : 1.0);
+  return run_scheduler(c, a, k == 0 ? staging_takes_over : std::function<bool(std::size_t)>{},
+                       k + 1 < attempts ? c.options.search_time_share : 1.0, report, repair);
+}
+
+std::int64_t flowtime_of(const std::vector<std::int64_t>& finish) {
+  return std::accumulate(finish.begin(), finish.end(), std::int64_t{0});
+}
+
+// A second plan for a staged one that went first on a map of wider aisles
+// (StagingOptions::compare_below): the first scheduler run's, with its reports.
+struct SecondPlan {
+  ScheduleResult sched;
+  FinishReport finisher;
+  RepairReport repair;
+};
+
+// The first scheduler run after the staged plan, within half the time left and without a
+// finishing search when it leaves more robots than staging would take over from; nothing when
+// it does not solve.
+std::optional<SecondPlan> schedule_for_comparison(AttemptContext& c, const std::function<bool()>& route) {
+  StagingReport& st = c.res.metrics.staging;
+  if (c.stop.time_up()) return std::nullopt;
+  const Termination bound = c.stop.share_of_left(0.5);
+  st.compared = true;
+  if (!route() || bound.time_up()) return std::nullopt;
+  AttemptContext bounded{c.store,       c.graph,  c.inst,    c.options, bound,
+                         c.clock_start, c.routes, c.staging, c.res,     c.first_half};
+  const std::size_t search_up_to = c.options.staging.search_unfinished;
+  SecondPlan second;
+  second.sched = run_scheduler(
+      bounded, c.options,
+      [&](std::size_t unfinished) { return search_up_to > 0 && unfinished > search_up_to; },
+      c.options.search_time_share, second.finisher, second.repair);
+  second.finisher.attempt = c.res.metrics.attempts++;
+  if (second.sched.status != PlanStatus::kSolved) return std::nullopt;
+  return second;
 }
 
 // The best attempt's finishing search gave up: it goes on from the longer prefix it left, with
@@ -459,11 +525,12 @@ void end_attempts(AttemptContext& c, bool out_of_time, ScheduleResult& best) {
 
 // Everything solve() does between the routes and the metrics: the attempts in order, then
 // the last search. `res` gets the reports; the best result comes back.
-// A staged plan's first half goes to `first_half` when the improvement phase will replan from it.
+// A staged plan's first half goes to `first_half` when the improvement phase will replan from it;
+// the scheduler's plan to compare with a staged one to `second`.
 ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
                             const Termination& stop, Clock::time_point clock_start,
                             const std::function<bool()>& route, DirectRoutes& routes, PlanResult& res,
-                            std::vector<std::vector<Cell>>& first_half) {
+                            std::vector<std::vector<Cell>>& first_half, std::optional<SecondPlan>& second) {
   const bool stay = options.variant == Variant::kStay;
   const int attempts =
       stay && options.finish_with_search ? std::clamp(options.attempts, 1, kAttemptKinds) : 1;
@@ -512,6 +579,9 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
       break;
     }
   }
+  if (stage_first && staging.compare() && best.status == PlanStatus::kSolved && res.metrics.attempts == 1) {
+    second = schedule_for_comparison(context, route);
+  }
   end_attempts(context, out_of_time, best);
   return best;
 }
@@ -557,6 +627,31 @@ void run_stay_passes(const RoutingGraph& graph, const Instance& inst, const Plan
       read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
     }
   }
+}
+
+// The scheduler's plan gets the passes the staged one had (the polish, the tail shortening),
+// and replaces it in `res` when its flowtime is then lower: the polish, replanning a staged
+// plan from its first half, can make the staged one the shorter (a 70x26 warehouse of
+// two-cell aisles at 10% of the free cells).
+void compare_after_passes(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                          const Termination& stop, Clock::time_point clock_start, SecondPlan second,
+                          PlanResult& res) {
+  PlanResult other;
+  other.solution = std::move(second.sched.solution);
+  other.finish = std::move(second.sched.finish);
+  run_stay_passes(graph, inst, options, stop, clock_start, {}, other);
+  StagingReport& st = res.metrics.staging;
+  st.compared_flowtime = flowtime_of(other.finish);
+  if (st.compared_flowtime >= flowtime_of(res.finish)) return;
+  st.replaced = true;
+  res.solution = std::move(other.solution);
+  res.finish = std::move(other.finish);
+  res.metrics.scheduler = second.sched.stats;
+  res.metrics.finisher = second.finisher;
+  res.metrics.repair = second.repair;
+  res.metrics.reorder = other.metrics.reorder;
+  res.metrics.polish = other.metrics.polish;
+  res.metrics.tail = other.metrics.tail;
 }
 
 }  // namespace
@@ -616,7 +711,9 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
 
   const Clock::time_point t1 = Clock::now();
   std::vector<std::vector<Cell>> first_half;  // of a staged plan, for the improvement phase
-  ScheduleResult best = run_attempts(graph, inst, options, stop, clock_start, route, routes, res, first_half);
+  std::optional<SecondPlan> second;           // the scheduler's, to compare with a staged plan
+  ScheduleResult best =
+      run_attempts(graph, inst, options, stop, clock_start, route, routes, res, first_half, second);
   res.status = best.status;
   res.message = std::move(best.message);
   if (res.metrics.attempts > 1 && res.status != PlanStatus::kSolved) {
@@ -629,11 +726,15 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
   if (options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
     run_stay_passes(graph, inst, options, stop, clock_start, first_half, res);
+    if (second) compare_after_passes(graph, inst, options, stop, clock_start, std::move(*second), res);
   }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {
     if (!r.empty()) res.metrics.route_length += static_cast<std::int64_t>(r.size()) - 1;
   }
-  if (!routes.made) res.metrics.route_length = res.metrics.staging.route_length;  // staged first
+  // Staged first (and kept, where the scheduler's routes were made to compare with it).
+  if (!routes.made || (res.metrics.staging.compared && !res.metrics.staging.replaced)) {
+    res.metrics.route_length = res.metrics.staging.route_length;
+  }
   planned = Clock::now();
   res.metrics.planning_ms = std::chrono::duration<double, std::milli>(*planned - t0).count();
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include "planner_test_util.hpp"
@@ -451,6 +452,47 @@ TEST(Planner, StagingGoesFirstOnlyInADenseFleet) {
     EXPECT_EQ(res.metrics.attempts, 1) << n;
     EXPECT_EQ(res.metrics.routing_ms > 0, !dense) << n;  // no direct routes when staged first
     EXPECT_GT(res.metrics.route_length, 0) << n;
+  }
+  // warehouse-10-20 has one-cell aisles (43% of its free cells): no scheduler run follows.
+  const auto [inst, bg] =
+      testutil::data_instance("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-random-1.scen", 500);
+  EXPECT_FALSE(solve(bg, inst, PlanOptions{}).metrics.staging.compared);
+}
+
+TEST(Planner, StagedPlanComparedWithTheSchedulersWhereAislesAreWider) {
+  // A warehouse of two-cell aisles and one-cell cross aisles (11% of its free cells in one-cell
+  // corridors), 82 robots on 744 free cells (11%): staging goes first by density, then the
+  // first scheduler run (StagingOptions::compare_below), and the plan of lower flowtime after
+  // the passes is kept. Each must equal the plan of that method alone: staging alone
+  // (compare_below = 0) and the scheduler first (first_density = 0). Seed 3 keeps the
+  // scheduler's, seed 1 the staged one.
+  const Grid grid = generate_warehouse(
+      {.aisle_width = 2, .block_rows = 6, .block_cols = 3, .workstation_left = 6, .workstation_right = 6});
+  ASSERT_EQ(grid.free_count(), 744u);
+  const BuiltGraph bg = build_routing_graph(grid);
+  for (const std::uint64_t seed : {1u, 3u}) {
+    const Instance inst = random_instance(grid, 82, seed);
+    PlanOptions staged_only;
+    staged_only.staging.compare_below = 0;
+    PlanOptions scheduler_first;
+    scheduler_first.staging.first_density = 0;
+    const PlanResult both = solve(bg, inst, PlanOptions{});
+    const PlanResult staged = solve(bg, inst, staged_only);
+    const PlanResult scheduled = solve(bg, inst, scheduler_first);
+    for (const PlanResult* r : {&both, &staged, &scheduled}) {
+      ASSERT_EQ(r->status, PlanStatus::kSolved) << seed << ": " << r->message;
+      expect_valid_plan(bg.graph, inst, r->solution);
+    }
+    EXPECT_TRUE(staged.metrics.staging.used && !staged.metrics.staging.compared) << seed;
+    EXPECT_FALSE(scheduled.metrics.staging.used) << seed;  // the scheduler run alone solved
+    ASSERT_TRUE(both.metrics.staging.compared) << seed;
+    EXPECT_EQ(both.metrics.staging.compared_flowtime, scheduled.metrics.flowtime) << seed;
+    const bool shorter = scheduled.metrics.flowtime < staged.metrics.flowtime;
+    EXPECT_EQ(shorter, seed == 3);
+    EXPECT_EQ(both.metrics.staging.replaced, shorter) << seed;
+    EXPECT_EQ(both.solution.paths, shorter ? scheduled.solution.paths : staged.solution.paths) << seed;
+    EXPECT_EQ(both.metrics.route_length,
+              shorter ? scheduled.metrics.route_length : staged.metrics.route_length);
   }
 }
 

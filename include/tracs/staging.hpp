@@ -63,6 +63,21 @@ struct StagingOptions {
   // and solves more: warehouse-20-40 at N = 1200-1700 (8.8-12.4 goals, random seeds 1-2), 5 of
   // 6 runs in 0.10-0.27 s with plans of 1.28-1.51x the lower bound, against 1.76-1.84x staged.
   std::size_t first_crossings_from = 2000;
+  // Where staging went first by first_density alone and less than this share of the free cells
+  // lies in one-cell corridors, the first scheduler run follows the staged plan, both get the
+  // passes on a solved plan, and the one of lower flowtime is kept (0: never). The rules above
+  // stand on one-cell aisles, where a robot parked on its goal walls in the aisle; in wider
+  // ones robots pass it, and the scheduler's plans can be much shorter: warehouse-170-84-2
+  // (two-cell aisles, 1% of its cells in one-cell corridors) at 10% of the free cells
+  // 114,037-119,874 against 181,450-187,780 staged, at 15% 211,312-223,966 against
+  // 297,556-306,914 (seeds 1-3). Not always: on a 70x26 warehouse of two-cell aisles (14%) at
+  // 10% the staged plans are shorter (4,268-4,856 against 4,734-6,358), hence both. The
+  // MovingAI warehouses and the presets have 43-52% and keep staging alone (and the 50 ms of
+  // warehouse-10-20 at N = 1000). Not under --improve either: its phase replans a staged plan
+  // from its first half, so the staged plan can end the shorter (regular stress seeds 1-2,000
+  // run with `--improve-iterations 50`: comparing before the phase made 17 plans longer, seed
+  // 935 7,371 -> 9,922).
+  double compare_below = 0.2;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
   // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
   // cell cuts no way the halves need (a start: the first half, which it sits out;
@@ -95,6 +110,12 @@ struct StagingReport {
   // Other robots' goals a robot is expected to pass (StagingOptions::first_crossings), set
   // when the planner weighed staging first.
   double goals_on_the_way = 0;
+  // The first scheduler run after the staged plan (StagingOptions::compare_below): it ran,
+  // its flowtime when it solved within its share of the time (-1 otherwise), and its plan
+  // was the shorter one and was kept.
+  bool compared = false;
+  std::int64_t compared_flowtime = -1;
+  bool replaced = false;
   double ms = 0;
 };
 
