@@ -188,16 +188,16 @@ ImproveFlags add_after_plan_options(CLI::App& cmd, PlanArgs& args) {
                  "steps after which a robot whose switch --reorder refused tries again")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
-  auto* time = cmd.add_option("--improve", args.options.improvement.time_s,
-                              "stay: then improve the plan by large neighbourhood search for SEC seconds "
-                              "(anytime, within --time-limit; every kept plan is valid)")
-                   ->check(finite_number())
-                   ->check(CLI::Range(1e-6, 1e9));
-  auto* iterations =
-      cmd.add_option("--improve-iterations", args.options.improvement.iterations,
-                     "stay: improve for at most this many neighbourhoods (alone: no time bound "
-                     "but --time-limit, and the same plan for a seed)")
-          ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
+  auto* time =
+      cmd.add_option("--improve", args.options.improvement.time_s,
+                     "then improve the plan (stay or vanish) by large neighbourhood search for SEC seconds "
+                     "(anytime, within --time-limit; every kept plan is valid)")
+          ->check(finite_number())
+          ->check(CLI::Range(1e-6, 1e9));
+  auto* iterations = cmd.add_option("--improve-iterations", args.options.improvement.iterations,
+                                    "improve for at most this many neighbourhoods (alone: no time bound "
+                                    "but --time-limit, and the same plan for a seed)")
+                         ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
   cmd.add_option("--improve-neighborhood", args.options.improvement.neighborhood,
                  "robots replanned together in one step of --improve")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))

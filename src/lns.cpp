@@ -19,7 +19,7 @@ Lns::Lns(const Grid& grid, const MoveTable& moves, const ImproveOptions& options
       options_(options),
       horizon_(horizon),
       rng_(seed),
-      occ_(moves.size()),
+      occ_(moves.size(), options.variant == Variant::kVanish),
       search_(moves),
       dist_(std::move(dist)) {}
 
@@ -276,7 +276,8 @@ std::int64_t Lns::replan(std::vector<std::int32_t>& group, std::vector<DensePath
     const bool old_fits = shorter_only && occ_.fits(paths_[r]);
     const std::int32_t bound = old_fits ? std::min(horizon, finish(r) - 1) : horizon;
     if (bound >= lb_[r]) {
-      const SearchLimits limits{bound, max_expansions};
+      const SearchLimits limits{
+          .horizon = bound, .max_expansions = max_expansions, .vanish = options_.variant == Variant::kVanish};
       found = search_.plan(occ_, distances(r), paths_[r].front(), paths_[r].back(), limits, fresh_[done]);
       last_expanded_ += search_.expanded();
     }

@@ -6,12 +6,12 @@
 namespace tracs::improve_detail {
 
 template <class F>
-void OccupancyTable::for_each_stay(const DensePath& path, F f) {
+void OccupancyTable::for_each_stay(const DensePath& path, F f) const {
   const auto n = static_cast<std::int32_t>(path.size());
   for (std::int32_t t = 0; t < n;) {
     std::int32_t u = t;
     while (u + 1 < n && path[static_cast<std::size_t>(u) + 1] == path[static_cast<std::size_t>(t)]) ++u;
-    f(path[static_cast<std::size_t>(t)], t, u + 1 == n ? kForever : u);
+    f(path[static_cast<std::size_t>(t)], t, u + 1 == n && !vanish_ ? kForever : u);
     t = u + 1;
   }
 }
@@ -69,7 +69,7 @@ std::int32_t OccupancyTable::occupant(std::int32_t v, std::int32_t t) const {
 
 bool OccupancyTable::fits(const DensePath& path) const {
   const auto n = static_cast<std::int32_t>(path.size());
-  if (n == 0 || free_from(path.back()) > n - 1) return false;
+  if (n == 0 || (!vanish_ && free_from(path.back()) > n - 1)) return false;
   for (std::int32_t t = 0; t < n; ++t) {
     const std::int32_t v = path[static_cast<std::size_t>(t)];
     if (occupant(v, t) >= 0) return false;

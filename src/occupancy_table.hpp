@@ -1,6 +1,6 @@
 // Who stands where and when, for replanning a few robots against a plan (plan_improvement.hpp):
 // per cell, the steps each robot stays on it, sorted by step. Under `stay` a robot's last cell
-// is held for good.
+// is held for good; under `vanish` the robot leaves the floor after its last step.
 #pragma once
 
 #include <cstdint>
@@ -11,12 +11,14 @@ namespace tracs::improve_detail {
 
 inline constexpr std::int32_t kForever = std::numeric_limits<std::int32_t>::max();
 
-// path[t]: a robot's dense cell (MoveTable id) at step t; it stays on path.back() afterwards.
+// path[t]: a robot's dense cell (MoveTable id) at step t; it stays on path.back() afterwards
+// (`stay`), or is gone (`vanish`).
 using DensePath = std::vector<std::int32_t>;
 
 class OccupancyTable {
  public:
-  explicit OccupancyTable(std::int32_t cells) : at_(static_cast<std::size_t>(cells)) {}
+  explicit OccupancyTable(std::int32_t cells, bool vanish = false)
+      : at_(static_cast<std::size_t>(cells)), vanish_(vanish) {}
 
   void add(std::int32_t robot, const DensePath& path);
   // Every robot's path at once (robot i: paths[i]) in place of what the table held: the same
@@ -25,8 +27,8 @@ class OccupancyTable {
   void remove(std::int32_t robot, const DensePath& path);
   // The robot on cell v at step t, -1 when it is free.
   std::int32_t occupant(std::int32_t v, std::int32_t t) const;
-  // True when a robot could follow `path` (and stay on its last cell) with no vertex or swap
-  // conflict against the table.
+  // True when a robot could follow `path` (and, under `stay`, stay on its last cell) with no
+  // vertex or swap conflict against the table.
   bool fits(const DensePath& path) const;
   // The first step from which nobody ever stands on v again (kForever when a robot parks there).
   std::int32_t free_from(std::int32_t v) const {
@@ -70,8 +72,9 @@ class OccupancyTable {
 
  private:
   template <class F>
-  static void for_each_stay(const DensePath& path, F f);
+  void for_each_stay(const DensePath& path, F f) const;
   std::vector<std::vector<Stay>> at_;
+  bool vanish_;
 };
 
 }  // namespace tracs::improve_detail

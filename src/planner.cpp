@@ -586,12 +586,15 @@ ScheduleResult run_attempts(const RoutingGraph& graph, const Instance& inst, con
   return best;
 }
 
-// The passes on a solved `stay` plan, in order: the reordering, the improvement phase (or else
-// the polish of a long plan) and the tail shortening, each when its option is on.
-void run_stay_passes(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
-                     const Termination& stop, Clock::time_point clock_start,
-                     const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
-  if (options.reorder) {
+// The passes on a solved plan, in order: the reordering, the improvement phase (or else the
+// polish of a long plan) and the tail shortening, each when its option is on; under `vanish`
+// the improvement phase alone. (The polish of `vanish` plans cost more than it gained:
+// examples/layouts/maze-33-33-1 at 40%, seed 1, 299,386 -> 277,532 in 2 s instead of 0.1 s.)
+void run_passes(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options,
+                const Termination& stop, Clock::time_point clock_start,
+                const std::vector<std::vector<Cell>>& first_half, PlanResult& res) {
+  const bool stay = options.variant == Variant::kStay;
+  if (options.reorder && stay) {
     const Clock::time_point r0 = Clock::now();
     res.metrics.reorder = reorder_plan(res.solution.paths, options.reordering, &stop);
     res.metrics.reorder.used = true;
@@ -603,25 +606,26 @@ void run_stay_passes(const RoutingGraph& graph, const Instance& inst, const Plan
   // time_limit there.
   const Termination polish_stop(options.time_limit_s > 0 ? 0.9 * options.time_limit_s : options.time_limit_s,
                                 stop.max_steps(), clock_start);
+  ImproveOptions improvement = options.improvement;
+  improvement.variant = options.variant;
   if (options.improve) {
-    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, options.improvement, &polish_stop,
+    res.metrics.improve = improve_plan(graph, inst, res.solution.paths, improvement, &polish_stop,
                                        first_half.empty() ? nullptr : &first_half);
     res.metrics.improve.used = true;
     if (res.metrics.improve.accepted > 0 || res.metrics.improve.replan.kept) {
-      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+      read_finish(inst, options.variant, res.solution.paths, res.finish);
     }
   }
-  if (!options.improve) {
-    res.metrics.polish =
-        polish_plan(graph, inst, res.solution.paths, res.finish, options.polish, options.improvement,
-                    &polish_stop, first_half.empty() ? nullptr : &first_half);
+  if (!options.improve && stay) {
+    res.metrics.polish = polish_plan(graph, inst, res.solution.paths, res.finish, options.polish, improvement,
+                                     &polish_stop, first_half.empty() ? nullptr : &first_half);
     if (res.metrics.polish.accepted > 0 || res.metrics.polish.replan.kept) {
-      read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
+      read_finish(inst, options.variant, res.solution.paths, res.finish);
     }
   }
   // Last, so that it only shortens what the improvement phase leaves (which is the same as
   // without it): that phase's random path would lead elsewhere from another start.
-  if (options.tail.enabled) {
+  if (options.tail.enabled && stay) {
     res.metrics.tail = shorten_tail(graph, inst, res.solution.paths, options.tail, &polish_stop);
     if (res.metrics.tail.used && res.metrics.tail.flowtime_after < res.metrics.tail.flowtime_before) {
       read_finish(inst, Variant::kStay, res.solution.paths, res.finish);
@@ -639,7 +643,7 @@ void compare_after_passes(const RoutingGraph& graph, const Instance& inst, const
   PlanResult other;
   other.solution = std::move(second.sched.solution);
   other.finish = std::move(second.sched.finish);
-  run_stay_passes(graph, inst, options, stop, clock_start, {}, other);
+  run_passes(graph, inst, options, stop, clock_start, {}, other);
   StagingReport& st = res.metrics.staging;
   st.compared_flowtime = flowtime_of(other.finish);
   if (st.compared_flowtime >= flowtime_of(res.finish)) return;
@@ -724,8 +728,8 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.finish = std::move(best.finish);
   res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
-  if (options.variant == Variant::kStay && res.status == PlanStatus::kSolved) {
-    run_stay_passes(graph, inst, options, stop, clock_start, first_half, res);
+  if (res.status == PlanStatus::kSolved) {
+    run_passes(graph, inst, options, stop, clock_start, first_half, res);
     if (second) compare_after_passes(graph, inst, options, stop, clock_start, std::move(*second), res);
   }
   for (const auto& r : routes.refined.empty() ? routes.raw : routes.refined) {

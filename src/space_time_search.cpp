@@ -152,7 +152,8 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, const GoalDistances::Lazy&
   focal_.clear();
   clear_nodes();
   expanded_ = 0;
-  const std::int32_t ready = occ.free_from(goal);  // the earliest step the robot can park
+  // The earliest step the robot can park (leave at once, under `vanish`).
+  const std::int32_t ready = limits.vanish ? 0 : occ.free_from(goal);
   if (dist.at(start) == GoalDistances::kUnreachable || ready > limits.horizon) return false;
   if (from < 0 || occ.occupant(start, from) >= 0) return false;
   const bool widen = limits.widen_after > 0;
@@ -179,7 +180,7 @@ bool SpaceTimeSearch::plan(const OccupancyTable& occ, const GoalDistances::Lazy&
     if (n.dead) continue;
     // The last step the robot may stay on n.v.
     const std::int32_t leave_by = interval_end(occ.stays(n.v), static_cast<std::size_t>(n.interval));
-    if (n.v == goal && leave_by == kForever) {
+    if (n.v == goal && (leave_by == kForever || limits.vanish)) {
       trace(n, start, from, out);
       return true;
     }

@@ -7,7 +7,8 @@
 // each next cell it can get into; the later ones come from the same state at a later step
 // (the robot waiting on), pushed as one more state. Vertex and swap conflicts are avoided,
 // and the path ends on the goal in its last interval, from which nobody else stands there
-// again, so the robot can stay (SPEC §1, `stay`).
+// again, so the robot can stay (SPEC §1, `stay`); under `vanish` (SearchLimits::vanish) it
+// ends the first time it reaches the goal, and the robot leaves.
 #pragma once
 
 #include <algorithm>
@@ -74,6 +75,9 @@ struct SearchLimits {
   // tries a later arrival; widening tries it after a few. The path found ends at most
   // expanded / widen_after steps after the fastest one.
   std::size_t widen_after = 0;
+  // `vanish`: the robot leaves the floor on reaching its goal, so any arrival there ends the
+  // path (the first one: a path never passes its goal before, as SPEC §1 asks).
+  bool vanish = false;
 };
 
 class SpaceTimeSearch {

@@ -40,6 +40,20 @@ TEST(OccupancyTable, StaysAndOccupantsOfAPath) {
   EXPECT_TRUE(occ.stays(1).empty());
 }
 
+TEST(OccupancyTable, UnderVanishTheLastCellIsFreeAfterTheLastStep) {
+  OccupancyTable occ(4, /*vanish=*/true);
+  occ.add(7, {0, 1, 1, 2});  // on cell 2 at step 3, then gone
+  EXPECT_EQ(occ.occupant(2, 3), 7);
+  EXPECT_EQ(occ.occupant(2, 4), -1);
+  EXPECT_EQ(occ.free_from(2), 4);
+  EXPECT_TRUE(occ.fits({3, 3, 3, 3, 2}));  // onto 2 the step after it left
+  EXPECT_FALSE(occ.fits({3, 3, 3, 2}));
+  EXPECT_TRUE(occ.fits({3}));  // a robot leaving at once parks nowhere
+  OccupancyTable stay(4);
+  stay.add(7, {0, 1, 1, 2});
+  EXPECT_FALSE(stay.fits({3, 3, 3, 3, 2}));
+}
+
 TEST(OccupancyTable, LookupsMatchAScanOnRandomTables) {
   std::mt19937 rng(12345);
   constexpr std::int32_t kCells = 6;

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "planner_test_util.hpp"
 #include "scheduler_test_util.hpp"
+#include "tracs/graph_builder.hpp"
+#include "tracs/map_io.hpp"
 #include "tracs/plan_improvement.hpp"
 #include "tracs/planner.hpp"
 #include "tracs/validator.hpp"
@@ -215,6 +218,37 @@ TEST(PlanImprovement, ParallelRoundsKeepThePlanValidAndTheSameForASeed) {
   // The rounds replan other neighbourhoods than the single searcher does.
   opt.improvement.threads = 1;
   EXPECT_NE(solve(bg, inst, opt).solution.paths, res.solution.paths);
+}
+
+TEST(PlanImprovement, ShortensAVanishPlanAndKeepsItValid) {
+  // room-31-31-7 with 40% of its free cells as robots under `vanish`: the scheduler's plan, then
+  // 200 neighbourhoods, with one searcher and with two. Replanned robots leave where they first
+  // reach their goal (the validator's past_goal check) and nobody parks; the same plan again
+  // for the seed. Without --improve a vanish plan gets no polish.
+  const Grid grid = read_map(std::string(TRACS_TEST_DATA) + "/layouts/room-31-31-7.map");
+  const BuiltGraph bg = build_routing_graph(grid);
+  const Instance inst = random_instance(grid, grid.free_count() * 2 / 5, 1);
+  PlanOptions opt;
+  opt.variant = Variant::kVanish;
+  const PlanResult plain = solve(bg, inst, opt);
+  ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
+  EXPECT_FALSE(plain.metrics.polish.used);
+  opt.improve = true;
+  opt.improvement = iterations(200);
+  for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
+    opt.improvement.threads = threads;
+    const PlanResult res = solve(bg, inst, opt);
+    ASSERT_EQ(res.status, PlanStatus::kSolved) << res.message;
+    EXPECT_EQ(res.solution.variant, Variant::kVanish);
+    const ImproveReport& r = res.metrics.improve;
+    EXPECT_TRUE(r.used);
+    EXPECT_EQ(r.flowtime_before, plain.metrics.flowtime);
+    EXPECT_EQ(r.flowtime_after, res.metrics.flowtime);
+    // Measured: 53,956 -> 50,635 with one searcher, 51,285 with two.
+    EXPECT_LT(res.metrics.flowtime * 100, plain.metrics.flowtime * 97) << threads;
+    testutil::expect_valid_plan(bg.graph, inst, res.solution);
+    EXPECT_EQ(solve(bg, inst, opt).solution.paths, res.solution.paths) << threads;
+  }
 }
 
 TEST(PlanImprovement, ParallelRoundsOnASmallPlanTakeOnlyGainsThatFit) {

@@ -69,6 +69,35 @@ TEST_F(BusyCorridor, NoPathWhenTheHorizonIsBeforeTheEarliestFinish) {
   EXPECT_TRUE(plan(26, out));
 }
 
+// Two rows of five; another robot waits under the goal (2,0) and crosses it at step 6 on its
+// way back down. Under `stay` the robot may park there only from step 7; under `vanish` it
+// arrives at step 2 and leaves, and the crossing robot comes after it.
+TEST(SpaceTimeSearch, UnderVanishAnyArrivalOnTheGoalEndsThePath) {
+  const Grid grid = testutil::grid_from({".....", "....."});
+  const RoutingGraph graph = open_graph(grid);
+  const MoveTable moves(graph);
+  const auto id = [&](int x, int y) { return moves.id(grid.cell({x, y})); };
+  DensePath other(6, id(2, 1));
+  other.push_back(id(2, 0));
+  other.push_back(id(2, 1));
+  other.push_back(id(3, 1));
+  for (const bool vanish : {false, true}) {
+    OccupancyTable occ(moves.size(), vanish);
+    occ.add(1, other);
+    GoalDistances dist(moves, std::vector<std::int32_t>{id(2, 0)});
+    SpaceTimeSearch search(moves);
+    DensePath out;
+    SearchLimits limits{.horizon = 100, .max_expansions = 1000, .vanish = vanish};
+    ASSERT_TRUE(search.plan(occ, dist.table(0), id(0, 0), id(2, 0), limits, out)) << vanish;
+    EXPECT_EQ(out.size(), vanish ? 3u : 8u) << vanish;
+    EXPECT_EQ(out.back(), id(2, 0));
+    if (vanish) {
+      EXPECT_EQ(out, (DensePath{id(0, 0), id(1, 0), id(2, 0)}));
+    }
+    EXPECT_TRUE(occ.fits(out)) << vanish;
+  }
+}
+
 // The tables the replanning makes are handed on to the neighbourhood search, which reads
 // has_table() to take exact lower bounds from them: a table counts once started and kept, and
 // not after reset() or past the memory bound.

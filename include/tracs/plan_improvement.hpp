@@ -1,13 +1,14 @@
 // Anytime plan improvement by large neighbourhood search: Li, Chen, Harabor, Stuckey and Koenig,
 // "Anytime Multi-Agent Path Finding via Large Neighborhood Search" (IJCAI 2021, MAPF-LNS).
 //
-// Starting from a valid `stay` plan, each iteration takes a few robots out (a neighbourhood),
-// replans them one after another in a random order by space-time A* among everyone else's
-// fixed paths, and keeps the new paths only when their sum of finish steps is lower. Every
-// intermediate plan is valid, so the search can stop at any time. Neighbourhoods come from
-// three rules chosen adaptively by how much they have gained: the most delayed robot with the
-// robots in its way (its goal crossed late, its shortest route occupied), robots passing one
-// area of the map, and robots at random. Moves follow the routing graph's allowed moves.
+// Starting from a valid plan (`stay`, or `vanish` with ImproveOptions::variant), each
+// iteration takes a few robots out (a neighbourhood), replans them one after another in a
+// random order by space-time A* among everyone else's fixed paths, and keeps the new paths only
+// when their sum of finish steps is lower. Every intermediate plan is valid, so the search can
+// stop at any time. Neighbourhoods come from three rules chosen adaptively by how much they
+// have gained: the most delayed robot with the robots in its way (its goal crossed late, its
+// shortest route occupied), robots passing one area of the map, and robots at random. Moves
+// follow the routing graph's allowed moves.
 //
 // Deterministic for a seed (and a number of threads) when bounded by iterations rather than time.
 #pragma once
@@ -20,11 +21,16 @@
 
 #include "tracs/instance.hpp"
 #include "tracs/routing_graph.hpp"
+#include "tracs/solution.hpp"
 #include "tracs/termination.hpp"
 
 namespace tracs {
 
 struct ImproveOptions {
+  // The plan's goal variant (solve() sets it from PlanOptions::variant). Under `vanish` a robot
+  // leaves the floor at its goal: nobody parks, and a replanned path ends where it first
+  // reaches its goal.
+  Variant variant = Variant::kStay;
   double time_s = 5.0;           // wall time for the search (<= 0: no bound but `iterations`)
   std::size_t iterations = 0;    // neighbourhoods tried before stopping (0: until the time)
   std::size_t neighborhood = 8;  // robots replanned together
@@ -80,7 +86,8 @@ struct ImproveReport {
   std::vector<std::pair<double, std::int64_t>> trace;
 };
 
-// paths[i][t]: a valid `stay` plan in which every robot ends on inst.goals[i]. Improves it in
+// paths[i][t]: a valid plan of options.variant in which every robot ends on inst.goals[i]
+// (no first half under `vanish`). Improves it in
 // place (each path then ends at the robot's finish step) until the budget, the iteration bound
 // or `stop` (may be null). No finish step passes the step limit of `stop`. `first_half` (may be
 // null): where the plan came from staging, its first half, first_half[i] from robot i's start
