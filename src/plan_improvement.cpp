@@ -218,7 +218,7 @@ ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
   GoalDistances dist(moves, moves.ids(inst.goals));
   dist.set_memory_bound(kDistanceBytes / threads);
   std::int64_t given = -1;  // the flowtime of the plan given, when the replanning replaced it
-  if (first_half != nullptr && options.replan_first_half) {
+  if (first_half != nullptr && options.replan_first_half && options.variant == Variant::kStay) {
     improve_detail::ReplanLimits rl;
     rl.horizon = horizon;
     rl.max_expansions = improve_detail::default_max_expansions(static_cast<std::size_t>(moves.size()));

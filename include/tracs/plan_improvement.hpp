@@ -86,12 +86,12 @@ struct ImproveReport {
   std::vector<std::pair<double, std::int64_t>> trace;
 };
 
-// paths[i][t]: a valid plan of options.variant in which every robot ends on inst.goals[i]
-// (no first half under `vanish`). Improves it in
-// place (each path then ends at the robot's finish step) until the budget, the iteration bound
-// or `stop` (may be null). No finish step passes the step limit of `stop`. `first_half` (may be
-// null): where the plan came from staging, its first half, first_half[i] from robot i's start
-// to its holding cell, conflict free with every robot staying on its last cell.
+// paths[i][t]: a valid plan of options.variant in which every robot ends on inst.goals[i].
+// Improves it in place (each path then ends at the robot's finish step) until the budget, the
+// iteration bound or `stop` (may be null). No finish step passes the step limit of `stop`.
+// `first_half` (may be null; `stay` only): where the plan came from staging, its first half,
+// first_half[i] from robot i's start to its holding cell, conflict free with every robot
+// staying on its last cell.
 ImproveReport improve_plan(const RoutingGraph& graph, const Instance& inst,
                            std::vector<std::vector<Cell>>& paths, const ImproveOptions& options = {},
                            const Termination* stop = nullptr,
