@@ -376,7 +376,8 @@ void add_staging_options(CLI::App& cmd, PlanArgs& args) {
   cmd.add_option("--staging-compare-below", args.options.staging.compare_below,
                  "stay: where staging went first by --staging-first and less than this share of the "
                  "free cells lies in one-cell corridors, the first scheduler run follows and the "
-                 "plan of lower flowtime after the passes is kept (not under --improve; 0: never)")
+                 "plan of lower flowtime after the passes is kept (with --improve: the shorter goes to "
+                 "it, with the staged first half; 0: never)")
       ->check(finite_number())
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();

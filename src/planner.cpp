@@ -370,7 +370,7 @@ class StagingChoice {
     const bool by_density = dense_enough(so.first_density, density);
     const bool by_crossings =
         inst_.size() >= so.first_crossings_from && dense_enough(so.first_crossings, report.goals_on_the_way);
-    compare_ = by_density && !by_crossings && !options_.improve && so.compare_below > 0 &&
+    compare_ = by_density && !by_crossings && so.compare_below > 0 &&
                one_cell_corridor_share(graph_.grid()) < so.compare_below;
     return (by_density || by_crossings) && lattice_fits();
   }
@@ -658,6 +658,24 @@ void compare_after_passes(const RoutingGraph& graph, const Instance& inst, const
   res.metrics.tail = other.metrics.tail;
 }
 
+// Under --improve: the scheduler's plan, when its flowtime is lower, goes to the improvement
+// phase in place of the staged one, together with the staged plan's first half. The phase
+// replans from that first half first and keeps the shorter of the two (a robot the replanning
+// cannot place takes its path in the plan given, as it would the staged one), so its search
+// starts from the shortest of the three. Compared after the phase instead, each would need
+// the phase's time.
+void give_shorter_to_improvement(SecondPlan second, PlanResult& res) {
+  StagingReport& st = res.metrics.staging;
+  st.compared_flowtime = flowtime_of(second.sched.finish);
+  if (st.compared_flowtime >= flowtime_of(res.finish)) return;
+  st.replaced = true;
+  res.solution = std::move(second.sched.solution);
+  res.finish = std::move(second.sched.finish);
+  res.metrics.scheduler = second.sched.stats;
+  res.metrics.finisher = second.finisher;
+  res.metrics.repair = second.repair;
+}
+
 }  // namespace
 
 PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOptions& options) {
@@ -729,6 +747,10 @@ PlanResult solve(const RoutingGraph& graph, const Instance& inst, const PlanOpti
   res.metrics.scheduler = best.stats;
   res.metrics.scheduling_ms = ms_since(t1) - res.metrics.routing_ms;
   if (res.status == PlanStatus::kSolved) {
+    if (second && options.improve) {
+      give_shorter_to_improvement(std::move(*second), res);
+      second.reset();
+    }
     run_passes(graph, inst, options, stop, clock_start, first_half, res);
     if (second) compare_after_passes(graph, inst, options, stop, clock_start, std::move(*second), res);
   }

@@ -459,6 +459,16 @@ TEST(Planner, StagingGoesFirstOnlyInADenseFleet) {
   EXPECT_FALSE(solve(bg, inst, PlanOptions{}).metrics.staging.compared);
 }
 
+// The flowtime of the staged plan before the passes (staging alone, no polish, no tail).
+std::int64_t staged_raw(const BuiltGraph& bg, const Instance& inst) {
+  PlanOptions o;
+  o.staging.compare_below = 0;
+  o.polish.above = 0;
+  o.polish.replan_up_to = 0;
+  o.tail.enabled = false;
+  return solve(bg, inst, o).metrics.flowtime;
+}
+
 TEST(Planner, StagedPlanComparedWithTheSchedulersWhereAislesAreWider) {
   // A warehouse of two-cell aisles and one-cell cross aisles (11% of its free cells in one-cell
   // corridors), 82 robots on 744 free cells (11%): staging goes first by density, then the
@@ -493,6 +503,22 @@ TEST(Planner, StagedPlanComparedWithTheSchedulersWhereAislesAreWider) {
     EXPECT_EQ(both.solution.paths, shorter ? scheduled.solution.paths : staged.solution.paths) << seed;
     EXPECT_EQ(both.metrics.route_length,
               shorter ? scheduled.metrics.route_length : staged.metrics.route_length);
+    // Under --improve the plans are compared before the phase; the shorter goes to it with the
+    // staged plan's first half, which the phase replans from first.
+    PlanOptions improving;
+    improving.improve = true;
+    improving.improvement.time_s = 0;
+    improving.improvement.iterations = 20;
+    const PlanResult improved = solve(bg, inst, improving);
+    ASSERT_EQ(improved.status, PlanStatus::kSolved) << seed << ": " << improved.message;
+    expect_valid_plan(bg.graph, inst, improved.solution);
+    const StagingReport& st = improved.metrics.staging;
+    ASSERT_TRUE(st.compared) << seed;
+    EXPECT_TRUE(improved.metrics.improve.replan.used) << seed;
+    EXPECT_EQ(improved.metrics.improve.flowtime_before, std::min(st.compared_flowtime, staged_raw(bg, inst)))
+        << seed;
+    EXPECT_EQ(st.replaced, st.compared_flowtime < staged_raw(bg, inst)) << seed;
+    EXPECT_LE(improved.metrics.flowtime, improved.metrics.improve.flowtime_before) << seed;
   }
 }
 

@@ -73,10 +73,11 @@ struct StagingOptions {
   // 297,556-306,914 (seeds 1-3). Not always: on a 70x26 warehouse of two-cell aisles (14%) at
   // 10% the staged plans are shorter (4,268-4,856 against 4,734-6,358), hence both. The
   // MovingAI warehouses and the presets have 43-52% and keep staging alone (and the 50 ms of
-  // warehouse-10-20 at N = 1000). Not under --improve either: its phase replans a staged plan
-  // from its first half, so the staged plan can end the shorter (regular stress seeds 1-2,000
-  // run with `--improve-iterations 50`: comparing before the phase made 17 plans longer, seed
-  // 935 7,371 -> 9,922).
+  // warehouse-10-20 at N = 1000). Under --improve the two are compared before its phase, and
+  // the shorter goes to it with the staged plan's first half, from which the phase replans
+  // first (keeping the shorter again): taking the scheduler's plan alone made 17 of the regular
+  // stress plans with `--improve-iterations 50` longer (seed 935 7,371 -> 9,922), since the
+  // replanned staged plan can be the shortest of the three.
   double compare_below = 0.2;
   // When the holding cells are fewer than the robots that need one, robots hold their own goal
   // instead, then spare cells hold robots, then robots hold their start, wherever blocking the
