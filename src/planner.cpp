@@ -633,6 +633,16 @@ void run_passes(const RoutingGraph& graph, const Instance& inst, const PlanOptio
   }
 }
 
+// The scheduler's plan, solution and reports, in place of the staged one in `res`.
+void adopt(const SecondPlan& second, Solution solution, std::vector<std::int64_t> finish, PlanResult& res) {
+  res.metrics.staging.replaced = true;
+  res.solution = std::move(solution);
+  res.finish = std::move(finish);
+  res.metrics.scheduler = second.sched.stats;
+  res.metrics.finisher = second.finisher;
+  res.metrics.repair = second.repair;
+}
+
 // The scheduler's plan gets the passes the staged one had (the polish, the tail shortening),
 // and replaces it in `res` when its flowtime is then lower: the polish, replanning a staged
 // plan from its first half, can make the staged one the shorter (a 70x26 warehouse of
@@ -647,12 +657,7 @@ void compare_after_passes(const RoutingGraph& graph, const Instance& inst, const
   StagingReport& st = res.metrics.staging;
   st.compared_flowtime = flowtime_of(other.finish);
   if (st.compared_flowtime >= flowtime_of(res.finish)) return;
-  st.replaced = true;
-  res.solution = std::move(other.solution);
-  res.finish = std::move(other.finish);
-  res.metrics.scheduler = second.sched.stats;
-  res.metrics.finisher = second.finisher;
-  res.metrics.repair = second.repair;
+  adopt(second, std::move(other.solution), std::move(other.finish), res);
   res.metrics.reorder = other.metrics.reorder;
   res.metrics.polish = other.metrics.polish;
   res.metrics.tail = other.metrics.tail;
@@ -668,12 +673,7 @@ void give_shorter_to_improvement(SecondPlan second, PlanResult& res) {
   StagingReport& st = res.metrics.staging;
   st.compared_flowtime = flowtime_of(second.sched.finish);
   if (st.compared_flowtime >= flowtime_of(res.finish)) return;
-  st.replaced = true;
-  res.solution = std::move(second.sched.solution);
-  res.finish = std::move(second.sched.finish);
-  res.metrics.scheduler = second.sched.stats;
-  res.metrics.finisher = second.finisher;
-  res.metrics.repair = second.repair;
+  adopt(second, std::move(second.sched.solution), std::move(second.sched.finish), res);
 }
 
 }  // namespace
